@@ -1,0 +1,196 @@
+//! Error types shared by every stage: where in the input a problem is, and what the user must fix.
+//!
+//! Every error that can come from a user's file names the file and, where it applies, the sheet,
+//! row and column (or the text line), says what was expected and what was found, and may carry a
+//! hint. The binary maps [`Error`] to the exit codes of DESIGN §7.
+
+use std::fmt;
+
+/// Where a value came from: file, and either a sheet cell/row/column or a text line.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Location {
+    /// File name as the user gave it (path relative to the working directory or as typed).
+    pub file: String,
+    /// Sheet name (workbook sheet or CSV file stem).
+    pub sheet: Option<String>,
+    /// 1-based row of the sheet.
+    pub row: Option<usize>,
+    /// 0-based column of the sheet (printed as a letter).
+    pub col: Option<usize>,
+    /// 1-based line of a text file.
+    pub line: Option<usize>,
+}
+
+impl Location {
+    /// A location naming only a file.
+    pub fn file(file: impl Into<String>) -> Self {
+        Location { file: file.into(), ..Default::default() }
+    }
+    /// A location naming a sheet of a file.
+    pub fn sheet(file: impl Into<String>, sheet: impl Into<String>) -> Self {
+        Location { file: file.into(), sheet: Some(sheet.into()), ..Default::default() }
+    }
+    /// A cell: 1-based row, 0-based column.
+    pub fn cell(file: impl Into<String>, sheet: impl Into<String>, row: usize, col: usize) -> Self {
+        Location {
+            file: file.into(),
+            sheet: Some(sheet.into()),
+            row: Some(row),
+            col: Some(col),
+            line: None,
+        }
+    }
+    /// A line of a text file (1-based).
+    pub fn line(file: impl Into<String>, line: usize) -> Self {
+        Location { file: file.into(), line: Some(line), ..Default::default() }
+    }
+    /// The same location with a row (1-based).
+    pub fn with_row(mut self, row: usize) -> Self {
+        self.row = Some(row);
+        self
+    }
+    /// The same location with a column (0-based).
+    pub fn with_col(mut self, col: usize) -> Self {
+        self.col = Some(col);
+        self
+    }
+}
+
+/// Spreadsheet column letters for a 0-based index: 0 -> A, 25 -> Z, 26 -> AA.
+pub fn column_letters(mut col: usize) -> String {
+    let mut s = Vec::new();
+    loop {
+        s.push(b'A' + (col % 26) as u8);
+        if col < 26 {
+            break;
+        }
+        col = col / 26 - 1;
+    }
+    s.reverse();
+    String::from_utf8(s).unwrap_or_default()
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.file)?;
+        if let Some(line) = self.line {
+            return write!(f, ":{line}");
+        }
+        if let Some(sheet) = &self.sheet {
+            write!(f, ": {sheet}")?;
+            match (self.row, self.col) {
+                (Some(r), Some(c)) => write!(f, "!{}{}", column_letters(c), r)?,
+                (Some(r), None) => write!(f, " row {r}")?,
+                (None, Some(c)) => write!(f, " column {}", column_letters(c))?,
+                (None, None) => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A problem in a user's input: location, what was expected/found, and an optional hint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputError {
+    /// Where the problem is.
+    pub location: Location,
+    /// What is wrong (expected … found …).
+    pub message: String,
+    /// How to fix it, when we can guess (e.g. "did you mean 'chord [m]'?").
+    pub hint: Option<String>,
+}
+
+impl InputError {
+    /// A new error at `location`.
+    pub fn new(location: Location, message: impl Into<String>) -> Self {
+        InputError { location, message: message.into(), hint: None }
+    }
+    /// The same error with a hint.
+    pub fn with_hint(mut self, hint: impl Into<String>) -> Self {
+        self.hint = Some(hint.into());
+        self
+    }
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.location, self.message)?;
+        if let Some(h) = &self.hint {
+            write!(f, " ({h})")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for InputError {}
+
+/// Every error wingbox reports.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Bad input data (exit code 1).
+    #[error("{0}")]
+    Input(#[from] InputError),
+    /// Several input problems found together (exit code 1).
+    #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))]
+    InputMany(Vec<InputError>),
+    /// A command-line usage problem (exit code 1).
+    #[error("{0}")]
+    Usage(String),
+    /// Reading a file failed at the operating-system level (exit code 1).
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The OS error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// Writing an output failed (exit code 1).
+    #[error("{path}: cannot write output: {message}")]
+    Output {
+        /// The output file.
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
+}
+
+impl Error {
+    /// The process exit code for this error (DESIGN §7: 1 for bad input or usage).
+    pub fn exit_code(&self) -> i32 {
+        1
+    }
+}
+
+/// Result with [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn column_letters_follow_spreadsheet_convention() {
+        assert_eq!(column_letters(0), "A");
+        assert_eq!(column_letters(2), "C");
+        assert_eq!(column_letters(25), "Z");
+        assert_eq!(column_letters(26), "AA");
+        assert_eq!(column_letters(27), "AB");
+        assert_eq!(column_letters(51), "AZ");
+        assert_eq!(column_letters(52), "BA");
+        assert_eq!(column_letters(701), "ZZ");
+        assert_eq!(column_letters(702), "AAA");
+    }
+
+    #[test]
+    fn location_prints_like_a_spreadsheet_reference() {
+        let l = Location::cell("baruna.xlsx", "Stations", 14, 2);
+        let e = InputError::new(l, "expected a number in 'chord [m]', found \"6,35\"");
+        assert_eq!(
+            e.to_string(),
+            "baruna.xlsx: Stations!C14: expected a number in 'chord [m]', found \"6,35\""
+        );
+        assert_eq!(Location::line("wing.lod", 12).to_string(), "wing.lod:12");
+        assert_eq!(Location::sheet("a.xlsx", "Fuel").to_string(), "a.xlsx: Fuel");
+    }
+}

@@ -1,0 +1,1 @@
+//! Sizing methods: `standard` (DESIGN §5) and `baruna_thesis` (legacy parity).

@@ -1,0 +1,346 @@
+//! The validated aircraft model in SI units: planform stations, box layout, materials, fuel
+//! tanks, point masses, mass cases, speeds and sizing rules. Nothing downstream of this module
+//! sees a unit string or a spreadsheet cell.
+
+pub mod cases;
+pub mod example;
+pub mod mass;
+pub mod material;
+pub mod planform;
+
+pub use cases::{CaseKind, LoadCase};
+pub use mass::{FuelTank, MassCase, PointMass};
+pub use material::{builtin_material, builtin_materials, Material};
+pub use planform::{BoxLayout, BoxSection, DesignThickness, Station};
+
+use serde::Serialize;
+
+/// Standard gravity g0 [m/s²] (ISO 80000-3; used by method `standard`).
+pub const G0_MPS2: f64 = 9.80665;
+/// ISA sea-level density ρ0 [kg/m³] (ICAO Doc 7488/3).
+pub const RHO0_KG_M3: f64 = 1.225;
+
+/// Which airworthiness code sets load factors and gusts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Regulation {
+    /// 14 CFR Part 25 / CS-25.
+    Part25,
+    /// 14 CFR Part 23 normal category (pre-Amdt 23-64 prescriptive rules).
+    Part23Normal,
+    /// Part 23 utility category.
+    Part23Utility,
+    /// Part 23 acrobatic category.
+    Part23Acrobatic,
+    /// User-given load factors (UAVs).
+    Custom,
+}
+
+impl Regulation {
+    /// Parse the Aircraft `regulation` value.
+    pub fn parse(s: &str) -> Option<Regulation> {
+        match s.trim().to_ascii_lowercase().replace(['_', ' '], "-").as_str() {
+            "part25" | "part-25" | "far25" | "cs25" | "cs-25" | "far-25" => Some(Regulation::Part25),
+            "part23-normal" | "part23" | "cs23-normal" => Some(Regulation::Part23Normal),
+            "part23-utility" | "cs23-utility" => Some(Regulation::Part23Utility),
+            "part23-acrobatic" | "cs23-acrobatic" | "part23-aerobatic" => Some(Regulation::Part23Acrobatic),
+            "custom" | "uav" => Some(Regulation::Custom),
+            _ => None,
+        }
+    }
+    /// The name used in inputs and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Regulation::Part25 => "part25",
+            Regulation::Part23Normal => "part23-normal",
+            Regulation::Part23Utility => "part23-utility",
+            Regulation::Part23Acrobatic => "part23-acrobatic",
+            Regulation::Custom => "custom",
+        }
+    }
+}
+
+/// How the section lift coefficients become running lift.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LiftScaling {
+    /// l = k·cl·c with k such that 2∫l dy = n·W·wing_lift_fraction.
+    Trim,
+    /// l = q·c·cl with the case's dynamic pressure.
+    AsGiven,
+}
+
+/// Which sizing method runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MethodKind {
+    /// The textbook method of DESIGN §5.
+    Standard,
+    /// The Baruna-1 thesis spreadsheet, quirks included.
+    BarunaThesis,
+}
+
+impl MethodKind {
+    /// Parse a method name.
+    pub fn parse(s: &str) -> Option<MethodKind> {
+        match s.trim().to_ascii_lowercase().replace('_', "-").as_str() {
+            "standard" => Some(MethodKind::Standard),
+            "baruna-thesis" | "thesis" => Some(MethodKind::BarunaThesis),
+            _ => None,
+        }
+    }
+    /// The name used in inputs and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            MethodKind::Standard => "standard",
+            MethodKind::BarunaThesis => "baruna-thesis",
+        }
+    }
+}
+
+/// Which load cases size the wing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CasesMode {
+    /// The V-n/gust matrix of DESIGN §6.
+    Generated,
+    /// The `LoadCases` sheet only.
+    Explicit,
+    /// Both.
+    Both,
+}
+
+impl CasesMode {
+    /// Parse a `cases` value.
+    pub fn parse(s: &str) -> Option<CasesMode> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "generated" => Some(CasesMode::Generated),
+            "explicit" => Some(CasesMode::Explicit),
+            "both" => Some(CasesMode::Both),
+            _ => None,
+        }
+    }
+    /// The name used in inputs and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            CasesMode::Generated => "generated",
+            CasesMode::Explicit => "explicit",
+            CasesMode::Both => "both",
+        }
+    }
+}
+
+/// Design speeds as given (EAS, m/s); what is not given is derived by the envelope stage.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct SpeedInputs {
+    /// Design cruise speed VC [m/s EAS].
+    pub vc_mps: Option<f64>,
+    /// Design dive speed VD [m/s EAS].
+    pub vd_mps: Option<f64>,
+    /// Design maneuvering speed VA [m/s EAS].
+    pub va_mps: Option<f64>,
+    /// Design speed for maximum gust intensity VB [m/s EAS].
+    pub vb_mps: Option<f64>,
+    /// Design cruise Mach number MC [-].
+    pub mc: Option<f64>,
+    /// Design dive Mach number MD [-].
+    pub md: Option<f64>,
+}
+
+/// Cover stiffening, rib and web-stiffener pitches.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Stiffening {
+    /// Stringer pitch b_st [m].
+    pub stringer_pitch_m: f64,
+    /// Area of one stringer A_st [m²] (0 = plain skin).
+    pub stringer_area_m2: f64,
+    /// Rib pitch s [m].
+    pub rib_pitch_m: f64,
+    /// Spar-web vertical stiffener pitch [m] (None = unstiffened).
+    pub web_stiffener_pitch_m: Option<f64>,
+}
+
+/// Materials of each component.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ComponentMaterials {
+    /// Cover skins.
+    pub skin: Material,
+    /// Spar webs.
+    pub spar: Material,
+    /// Rib webs.
+    pub rib: Material,
+    /// Cover stringers.
+    pub stringer: Material,
+}
+
+/// Buckling coefficients in E-form, σ_cr = K E (t/b)² (Bruhn C5, NACA TN 3781).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BucklingCoefficients {
+    /// Skin between stringers, compression (3.62 = k 4, ν 0.3, simply supported).
+    pub k_skin: f64,
+    /// Spar web in shear (4.83 = k_s 5.35 simply supported, long plate).
+    pub k_web: f64,
+    /// Rib web under crushing (3.62).
+    pub k_rib: f64,
+}
+
+/// A thickness per component [m] (minimum gauges).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ComponentGauges {
+    /// Cover skins [m].
+    pub skin_m: f64,
+    /// Spar webs [m].
+    pub web_m: f64,
+    /// Rib webs [m].
+    pub rib_m: f64,
+}
+
+/// Standard gauges per component [m], ascending. Empty = no rounding.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct StandardGauges {
+    /// Skins [m].
+    pub skin_m: Vec<f64>,
+    /// Webs [m].
+    pub web_m: Vec<f64>,
+    /// Ribs [m].
+    pub rib_m: Vec<f64>,
+}
+
+/// An explicit load case as given in the `LoadCases` sheet.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoadCaseSpec {
+    /// Case name.
+    pub id: String,
+    /// Mass-case name.
+    pub mass_case: String,
+    /// Limit load factor [-].
+    pub n: f64,
+    /// Equivalent airspeed [m/s].
+    pub v_eas_mps: f64,
+    /// Altitude [m].
+    pub altitude_m: f64,
+}
+
+/// The whole aircraft as the analysis stages see it (SI).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Aircraft {
+    /// Aircraft name.
+    pub name: String,
+    /// Airworthiness code.
+    pub regulation: Regulation,
+    /// Maximum take-off mass [kg].
+    pub mtow_kg: f64,
+    /// Maximum zero-fuel mass [kg].
+    pub mzfw_kg: Option<f64>,
+    /// Maximum landing mass [kg].
+    pub mlw_kg: Option<f64>,
+    /// Reference wing area [m²].
+    pub s_ref_m2: f64,
+    /// Full span [m].
+    pub span_m: f64,
+    /// Mean chord for the gust formula [m].
+    pub mac_m: f64,
+    /// Airplane lift-curve slope [1/rad].
+    pub cl_alpha_per_rad: f64,
+    /// Clean maximum lift coefficient.
+    pub cl_max: f64,
+    /// Clean minimum (negative) lift coefficient.
+    pub cl_min: f64,
+    /// Design speeds as given.
+    pub speeds: SpeedInputs,
+    /// Maximum operating altitude Zmo [m] (for the 25.341(a) alleviation factor).
+    pub zmo_m: Option<f64>,
+    /// Altitudes of the load-case matrix [m].
+    pub altitudes_m: Vec<f64>,
+    /// Positive limit maneuver load factor override.
+    pub n_pos: Option<f64>,
+    /// Negative limit maneuver load factor override.
+    pub n_neg: Option<f64>,
+    /// Ultimate / limit factor (14 CFR 25.303: 1.5).
+    pub safety_factor: f64,
+    /// Spar positions and reference axis.
+    pub layout: BoxLayout,
+    /// Stringers, ribs, web stiffeners.
+    pub stiffening: Stiffening,
+    /// Component materials.
+    pub materials: ComponentMaterials,
+    /// Buckling coefficients.
+    pub buckling: BucklingCoefficients,
+    /// Minimum gauges.
+    pub min_gauge: ComponentGauges,
+    /// Standard gauges (rounding up).
+    pub gauges: StandardGauges,
+    /// Share of n·W carried by the two wing panels.
+    pub wing_lift_fraction: f64,
+    /// Trimmed or as-given lift.
+    pub lift_scaling: LiftScaling,
+    /// Method.
+    pub method: MethodKind,
+    /// Generated and/or explicit cases.
+    pub cases_mode: CasesMode,
+    /// Stations, root first, strictly increasing y.
+    pub stations: Vec<Station>,
+    /// Wing tanks.
+    pub tanks: Vec<FuelTank>,
+    /// Point masses.
+    pub point_masses: Vec<PointMass>,
+    /// Mass cases (at least one).
+    pub mass_cases: Vec<MassCase>,
+    /// Explicit load cases.
+    pub explicit_cases: Vec<LoadCaseSpec>,
+    /// Warnings found while building the model (reported, not fatal).
+    pub warnings: Vec<String>,
+}
+
+impl Aircraft {
+    /// Semi-span b/2 [m].
+    pub fn semi_span_m(&self) -> f64 {
+        0.5 * self.span_m
+    }
+    /// Aspect ratio b²/S [-].
+    pub fn aspect_ratio(&self) -> f64 {
+        self.span_m * self.span_m / self.s_ref_m2
+    }
+    /// Box section of each station.
+    pub fn sections(&self) -> Vec<BoxSection> {
+        self.stations.iter().map(|s| BoxSection::of(s, &self.layout)).collect()
+    }
+    /// Index of the mass case called `name` (case-insensitive).
+    pub fn mass_case_index(&self, name: &str) -> Option<usize> {
+        self.mass_cases.iter().position(|m| m.name.eq_ignore_ascii_case(name))
+    }
+}
+
+/// Default airplane lift slope from the Helmbold/DATCOM form for an unswept wing,
+/// a = 2πA/(2 + sqrt(4 + A²)) [1/rad] (DESIGN §4; Raymer eq. 12.6 with η = 1, Λ = 0, β = 1).
+pub fn default_cl_alpha_per_rad(aspect_ratio: f64) -> f64 {
+    2.0 * std::f64::consts::PI * aspect_ratio / (2.0 + (4.0 + aspect_ratio * aspect_ratio).sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn helmbold_slope_limits() {
+        // A -> infinity gives the 2D thin-aerofoil slope 2π; A = 8 gives 2π·8/(2+√68).
+        let a8 = default_cl_alpha_per_rad(8.0);
+        assert!((a8 - 2.0 * std::f64::consts::PI * 8.0 / (2.0 + 68f64.sqrt())).abs() < 1e-15);
+        assert!((default_cl_alpha_per_rad(1e9) - 2.0 * std::f64::consts::PI).abs() < 1e-6);
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for r in [
+            Regulation::Part25,
+            Regulation::Part23Normal,
+            Regulation::Part23Utility,
+            Regulation::Part23Acrobatic,
+            Regulation::Custom,
+        ] {
+            assert_eq!(Regulation::parse(r.name()), Some(r));
+        }
+        assert_eq!(MethodKind::parse("baruna-thesis"), Some(MethodKind::BarunaThesis));
+        assert_eq!(CasesMode::parse("Both"), Some(CasesMode::Both));
+    }
+}

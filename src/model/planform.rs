@@ -1,0 +1,110 @@
+//! Spanwise stations and the wing-box section geometry derived from them.
+
+use serde::Serialize;
+
+/// As-designed thicknesses at a station, for a margin check [m].
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct DesignThickness {
+    /// Upper cover skin [m].
+    pub t_skin_upper_m: Option<f64>,
+    /// Lower cover skin [m].
+    pub t_skin_lower_m: Option<f64>,
+    /// Front spar web [m].
+    pub t_web_front_m: Option<f64>,
+    /// Rear spar web [m].
+    pub t_web_rear_m: Option<f64>,
+    /// Rib web [m].
+    pub t_rib_m: Option<f64>,
+}
+
+impl DesignThickness {
+    /// True when no thickness is given.
+    pub fn is_empty(&self) -> bool {
+        self.t_skin_upper_m.is_none()
+            && self.t_skin_lower_m.is_none()
+            && self.t_web_front_m.is_none()
+            && self.t_web_rear_m.is_none()
+            && self.t_rib_m.is_none()
+    }
+}
+
+/// One spanwise station of the starboard half wing (SI). Between stations every quantity is
+/// linear in y.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Station {
+    /// Spanwise position from the aircraft centreline [m].
+    pub y_m: f64,
+    /// Local chord [m].
+    pub chord_m: f64,
+    /// Leading-edge x (aft positive) [m].
+    pub x_le_m: f64,
+    /// Section lift coefficient (shape, scaled by trim or used as given) [-].
+    pub cl: f64,
+    /// Section pitching-moment coefficient about `x_ac` (nose-up positive) [-].
+    pub cm: f64,
+    /// Aerodynamic centre as a fraction of chord [-].
+    pub x_ac_frac: f64,
+    /// Front spar depth [m].
+    pub h_front_m: f64,
+    /// Rear spar depth [m].
+    pub h_rear_m: f64,
+    /// Wing structure and systems mass per unit span [kg/m].
+    pub mass_kg_per_m: f64,
+    /// Chordwise centre of that mass, fraction of chord [-].
+    pub x_cg_frac: f64,
+    /// As-designed thicknesses (optional).
+    pub design: DesignThickness,
+    /// 1-based row of the Stations sheet it came from (0 for generated stations).
+    pub source_row: usize,
+}
+
+/// Chordwise layout of the box: spar positions and reference axis, fractions of chord.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BoxLayout {
+    /// Front spar position x/c [-].
+    pub front_spar_frac: f64,
+    /// Rear spar position x/c [-].
+    pub rear_spar_frac: f64,
+    /// Reference (torsion) axis position x/c [-]; default mid-box.
+    pub reference_axis_frac: f64,
+}
+
+impl BoxLayout {
+    /// Box width b = (x_rear − x_front)·c [m].
+    pub fn box_width_m(&self, chord_m: f64) -> f64 {
+        (self.rear_spar_frac - self.front_spar_frac) * chord_m
+    }
+}
+
+/// The box cross-section at a station, derived from a [`Station`] and the [`BoxLayout`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BoxSection {
+    /// Box width between spars b [m].
+    pub width_m: f64,
+    /// Front spar depth h_f [m].
+    pub h_front_m: f64,
+    /// Rear spar depth h_r [m].
+    pub h_rear_m: f64,
+    /// Mean depth h = (h_f + h_r)/2 [m].
+    pub depth_m: f64,
+    /// Enclosed area A = b·h used by Bredt–Batho [m²].
+    pub enclosed_area_m2: f64,
+    /// Reference-axis x [m].
+    pub x_ref_m: f64,
+}
+
+impl BoxSection {
+    /// The section of `station` for `layout`.
+    pub fn of(station: &Station, layout: &BoxLayout) -> BoxSection {
+        let width_m = layout.box_width_m(station.chord_m);
+        let depth_m = 0.5 * (station.h_front_m + station.h_rear_m);
+        BoxSection {
+            width_m,
+            h_front_m: station.h_front_m,
+            h_rear_m: station.h_rear_m,
+            depth_m,
+            enclosed_area_m2: width_m * depth_m,
+            x_ref_m: station.x_le_m + layout.reference_axis_frac * station.chord_m,
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! Outputs: the annotated workbook, JSON, terminal summary and SVG plots.

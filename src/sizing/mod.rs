@@ -1,0 +1,1 @@
+//! Covers, spar webs, ribs, gauges, margins of safety and mass (DESIGN §5).
