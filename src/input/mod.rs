@@ -1,4 +1,31 @@
 //! Readers: the aircraft workbook (calamine) or CSV folder, unit parsing, and the aerodynamic
 //! and geometry importers. Every error names the file, sheet, row and column (or line).
 
+pub mod aircraft;
+pub mod parameters;
+pub mod sheets;
+pub mod table;
 pub mod units;
+
+use std::path::Path;
+
+use crate::error::Error;
+use crate::model::Aircraft;
+
+pub use sheets::SheetSet;
+
+/// What was read from one input: the model and the raw sheets (echoed in the Inputs sheet).
+#[derive(Debug, Clone)]
+pub struct InputBundle {
+    /// The validated SI model.
+    pub aircraft: Aircraft,
+    /// The sheets as read.
+    pub sheets: SheetSet,
+}
+
+/// Read and check an aircraft workbook or CSV folder.
+pub fn read_input(path: &Path) -> Result<InputBundle, Error> {
+    let sheets = sheets::read_sheets(path)?;
+    let aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path))?;
+    Ok(InputBundle { aircraft, sheets })
+}

@@ -233,7 +233,21 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
 /// An empty unit means "already SI". Errors are plain messages; the caller adds the location.
 pub fn to_si(value: f64, unit: Option<&str>, expected: Dimension) -> Result<f64, String> {
     let factor = si_factor(unit, expected)?;
-    Ok(value * factor)
+    Ok(scale(value, factor))
+}
+
+/// `value · factor`, computed as a division when the factor is the reciprocal of a whole
+/// number (mm, cm, mm², …) so that decimal inputs stay correctly rounded: 6350 mm is exactly
+/// the double nearest 6.35 m.
+pub fn scale(value: f64, factor: f64) -> f64 {
+    if factor < 1.0 && factor > 0.0 {
+        let inv = 1.0 / factor;
+        let whole = inv.round();
+        if (inv - whole).abs() <= 1e-9 * whole {
+            return value / whole;
+        }
+    }
+    value * factor
 }
 
 /// The factor from `unit` to SI for a quantity of dimension `expected` (1 for no unit).

@@ -1,2 +1,46 @@
 //! Running loads (aerodynamic, inertia, point masses), exact integration of V, M, T along the
 //! span, sweep resolution, and the per-station envelope with its critical cases (DESIGN §5).
+
+pub mod basis;
+pub mod case;
+pub mod envelope;
+pub mod quadrature;
+pub mod sweep;
+
+pub use basis::LoadBasis;
+pub use case::{case_loads, case_loads_into, lift_scale_pa, CaseLoads, SweepTrig};
+pub use envelope::{Extremes, LoadEnvelope};
+
+use crate::model::{Aircraft, LoadCase};
+
+/// Loads of every case of an aircraft: one basis per mass case, the ultimate loads of each
+/// case, and their envelope.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpanLoads {
+    /// Basis per mass case (same order as `Aircraft::mass_cases`).
+    pub bases: Vec<LoadBasis>,
+    /// Sweep of the reference axis per station [rad].
+    pub sweep_rad: Vec<f64>,
+    /// Ultimate loads per case (same order as the cases).
+    pub cases: Vec<CaseLoads>,
+    /// Envelope over the cases.
+    pub envelope: LoadEnvelope,
+}
+
+/// Compute the loads of all `cases` of `ac`.
+pub fn compute(ac: &Aircraft, cases: &[LoadCase]) -> SpanLoads {
+    let bases: Vec<LoadBasis> = ac.mass_cases.iter().map(|mc| LoadBasis::new(ac, mc)).collect();
+    let sweep_rad = sweep::sweep_angles_rad(ac);
+    let trig = SweepTrig::new(&sweep_rad);
+    let mut envelope = LoadEnvelope::new(ac.stations.len());
+    let loads: Vec<CaseLoads> = cases
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let l = case_loads(ac, &bases[c.mass_case], &trig, c);
+            envelope.add(i, &l);
+            l
+        })
+        .collect();
+    SpanLoads { bases, sweep_rad, cases: loads, envelope }
+}

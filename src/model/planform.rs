@@ -108,3 +108,26 @@ impl BoxSection {
         }
     }
 }
+
+/// Thickness of the NACA four-digit symmetric section at chord fraction `x_c`, as a fraction
+/// of its maximum thickness: 2·y_t/t with y_t/t = 5(0.2969√x − 0.1260x − 0.3516x² +
+/// 0.2843x³ − 0.1015x⁴) (Abbott & von Doenhoff, *Theory of Wing Sections*, eq. 6.2).
+/// Used for spar depths when a station gives only `t_c`: h = t_c·c·naca4_thickness_shape(x/c).
+pub fn naca4_thickness_shape(x_c: f64) -> f64 {
+    let x = x_c.clamp(0.0, 1.0);
+    10.0 * (0.2969 * x.sqrt() - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1015 * x * x * x * x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn naca4_shape_peaks_near_thirty_percent() {
+        // The NACA 00xx thickness is maximum (= t) at x/c ≈ 0.30 (Abbott & von Doenhoff §6.2).
+        let peak = (0..=1000).map(|i| naca4_thickness_shape(i as f64 / 1000.0)).fold(0.0, f64::max);
+        assert!((peak - 1.0).abs() < 2e-3, "{peak}");
+        assert!((naca4_thickness_shape(0.3) - 1.0).abs() < 2e-3);
+        assert_eq!(naca4_thickness_shape(0.0), 0.0);
+    }
+}

@@ -1,0 +1,741 @@
+//! Build the SI [`Aircraft`] model from the sheets of an input: parameters, materials,
+//! stations, fuel tanks, point masses, mass cases, explicit load cases and gauges. Every value
+//! is checked where it is read, so an error names its cell.
+
+use std::path::Path;
+
+use crate::error::{InputError, Location};
+use crate::input::parameters::{Parameters, AIRCRAFT_PARAMETERS};
+use crate::input::sheets::SheetSet;
+use crate::input::table::{Table, TableRow};
+use crate::input::units::Dimension as D;
+use crate::model::planform::naca4_thickness_shape;
+use crate::model::{
+    builtin_material, builtin_materials, default_cl_alpha_per_rad, material::material_key, Aircraft,
+    BoxLayout, BucklingCoefficients, CasesMode, ComponentGauges, ComponentMaterials, DesignThickness,
+    FuelTank, LiftScaling, LoadCaseSpec, MassCase, Material, MethodKind, PointMass, Regulation,
+    SpeedInputs, StandardGauges, Station, Stiffening,
+};
+
+/// Largest number of stations accepted.
+pub const MAX_STATIONS: usize = 100_000;
+
+/// Read the model from `sheets`. `stem` names the aircraft when the sheet gives no name.
+pub fn build_aircraft(sheets: &SheetSet, stem: &str) -> Result<Aircraft, InputError> {
+    let ac_table = sheets.required_table("Aircraft")?;
+    let sheet_loc = Location::sheet(&ac_table.file, &ac_table.sheet);
+    let p = Parameters::from_table(&ac_table, AIRCRAFT_PARAMETERS)?;
+    let mut warnings: Vec<String> = p
+        .unknown
+        .iter()
+        .map(|(n, l)| format!("{l}: unknown parameter '{n}' ignored"))
+        .collect();
+
+    let positive = |name: &str, v: f64| -> Result<f64, InputError> {
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(InputError::new(
+                p.location(name).cloned().unwrap_or_else(|| sheet_loc.clone()),
+                format!("parameter '{name}' must be positive, found {v}"),
+            ))
+        }
+    };
+    let in_range = |name: &str, v: f64, lo: f64, hi: f64, what: &str| -> Result<f64, InputError> {
+        if v >= lo && v <= hi {
+            Ok(v)
+        } else {
+            Err(InputError::new(
+                p.location(name).cloned().unwrap_or_else(|| sheet_loc.clone()),
+                format!("parameter '{name}' must be {what}, found {v}"),
+            ))
+        }
+    };
+
+    let name = p.text("name").unwrap_or_else(|| stem.to_string());
+    let regulation = match p.text("regulation") {
+        None => Regulation::Part25,
+        Some(s) => Regulation::parse(&s).ok_or_else(|| {
+            InputError::new(
+                p.location("regulation").cloned().unwrap_or_else(|| sheet_loc.clone()),
+                format!("expected part25, part23-normal, part23-utility, part23-acrobatic or custom in parameter 'regulation', found \"{s}\""),
+            )
+        })?,
+    };
+    let mtow_kg = positive("mtow", p.required_number("mtow", &sheet_loc)?)?;
+    let mzfw_kg = p.number("mzfw")?.map(|v| positive("mzfw", v)).transpose()?;
+    if let Some(z) = mzfw_kg {
+        if z > mtow_kg {
+            return Err(InputError::new(
+                p.location("mzfw").cloned().unwrap_or_else(|| sheet_loc.clone()),
+                format!("mzfw ({z} kg) exceeds mtow ({mtow_kg} kg)"),
+            ));
+        }
+    }
+    let mlw_kg = p.number("mlw")?.map(|v| positive("mlw", v)).transpose()?;
+    let s_ref_m2 = positive("s_ref", p.required_number("s_ref", &sheet_loc)?)?;
+    let span_m = positive("span", p.required_number("span", &sheet_loc)?)?;
+    let aspect_ratio = span_m * span_m / s_ref_m2;
+    let mac_m = match p.number("mac")? {
+        Some(v) => positive("mac", v)?,
+        None => s_ref_m2 / span_m,
+    };
+    let cl_alpha_per_rad = match p.number("cl_alpha")? {
+        Some(v) => positive("cl_alpha", v)?,
+        None => {
+            let a = default_cl_alpha_per_rad(aspect_ratio);
+            warnings.push(format!(
+                "cl_alpha not given: using 2πA/(2+√(4+A²)) = {a:.4} /rad for A = {aspect_ratio:.3} (unswept-wing estimate)"
+            ));
+            a
+        }
+    };
+    let cl_max = match p.number("cl_max")? {
+        Some(v) => positive("cl_max", v)?,
+        None => {
+            warnings.push("cl_max not given: using 1.4 (assumed clean-wing value); VS1 and VA depend on it".into());
+            1.4
+        }
+    };
+    let cl_min = match p.number("cl_min")? {
+        Some(v) if v < 0.0 => v,
+        Some(v) => {
+            return Err(InputError::new(
+                p.location("cl_min").cloned().unwrap_or_else(|| sheet_loc.clone()),
+                format!("parameter 'cl_min' must be negative, found {v}"),
+            ))
+        }
+        None => {
+            warnings.push(format!("cl_min not given: using −0.8·cl_max = {:.3}", -0.8 * cl_max));
+            -0.8 * cl_max
+        }
+    };
+    let speed = |n: &str| -> Result<Option<f64>, InputError> { p.number(n)?.map(|v| positive(n, v)).transpose() };
+    let speeds = SpeedInputs {
+        vc_mps: speed("vc")?,
+        vd_mps: speed("vd")?,
+        va_mps: speed("va")?,
+        vb_mps: speed("vb")?,
+        mc: speed("mc")?,
+        md: speed("md")?,
+    };
+    let zmo_m = p.number("zmo")?;
+    let altitudes_m = p.list("altitudes")?.unwrap_or_else(|| vec![0.0]);
+    for &h in &altitudes_m {
+        in_range("altitudes", h, -610.0, 20_000.0, "between −610 m and 20 000 m (ISA range of wingbox)")?;
+    }
+    let safety_factor = match p.number("safety_factor")? {
+        Some(v) => in_range("safety_factor", v, 1.0, 10.0, "at least 1.0")?,
+        None => 1.5,
+    };
+    let front = match p.number("front_spar")? {
+        Some(v) => in_range("front_spar", v, 0.0, 1.0, "a chord fraction in (0, 1)")?,
+        None => 0.20,
+    };
+    let rear = match p.number("rear_spar")? {
+        Some(v) => in_range("rear_spar", v, 0.0, 1.0, "a chord fraction in (0, 1)")?,
+        None => 0.65,
+    };
+    if rear <= front {
+        return Err(InputError::new(
+            p.location("rear_spar").cloned().unwrap_or_else(|| sheet_loc.clone()),
+            format!("rear_spar ({rear}) must lie aft of front_spar ({front})"),
+        ));
+    }
+    let reference_axis_frac = match p.number("reference_axis")? {
+        Some(v) => in_range("reference_axis", v, 0.0, 1.0, "a chord fraction in [0, 1]")?,
+        None => 0.5 * (front + rear),
+    };
+    let stiffening = Stiffening {
+        stringer_pitch_m: positive("stringer_pitch", p.required_number("stringer_pitch", &sheet_loc)?)?,
+        stringer_area_m2: {
+            let a = p.required_number("stringer_area", &sheet_loc)?;
+            in_range("stringer_area", a, 0.0, f64::MAX, "zero or positive")?
+        },
+        rib_pitch_m: positive("rib_pitch", p.required_number("rib_pitch", &sheet_loc)?)?,
+        web_stiffener_pitch_m: p.number("web_stiffener_pitch")?.map(|v| positive("web_stiffener_pitch", v)).transpose()?,
+    };
+
+    let materials_lib = read_materials(sheets)?;
+    let material = |param: &str| -> Result<Material, InputError> {
+        let wanted = p.text(param).unwrap_or_else(|| "AL2024-T3".into());
+        materials_lib
+            .iter()
+            .find(|m| material_key(&m.name) == material_key(&wanted))
+            .cloned()
+            .or_else(|| builtin_material(&wanted))
+            .ok_or_else(|| {
+                let names: Vec<String> = materials_lib.iter().map(|m| m.name.clone()).chain(builtin_materials().into_iter().map(|m| m.name)).collect();
+                InputError::new(
+                    p.location(param).cloned().unwrap_or_else(|| sheet_loc.clone()),
+                    format!("unknown material '{wanted}' in parameter '{param}' (known: {})", names.join(", ")),
+                )
+            })
+    };
+    let materials = ComponentMaterials {
+        skin: material("skin_material")?,
+        spar: material("spar_material")?,
+        rib: material("rib_material")?,
+        stringer: material("stringer_material")?,
+    };
+    let k = |n: &str, default: f64| -> Result<f64, InputError> {
+        match p.number(n)? {
+            Some(v) => positive(n, v),
+            None => Ok(default),
+        }
+    };
+    let buckling = BucklingCoefficients { k_skin: k("k_skin", 3.62)?, k_web: k("k_web", 4.83)?, k_rib: k("k_rib", 3.62)? };
+    let min_gauge = ComponentGauges {
+        skin_m: k("min_gauge_skin", 0.5e-3)?,
+        web_m: k("min_gauge_web", 0.5e-3)?,
+        rib_m: k("min_gauge_rib", 0.5e-3)?,
+    };
+    let wing_lift_fraction = match p.number("wing_lift_fraction")? {
+        Some(v) => in_range("wing_lift_fraction", v, 0.0, 2.0, "a fraction between 0 and 2")?,
+        None => 1.0,
+    };
+    let option = |param: &str, allowed: &str| -> InputError {
+        InputError::new(
+            p.location(param).cloned().unwrap_or_else(|| sheet_loc.clone()),
+            format!("expected {allowed} in parameter '{param}', found \"{}\"", p.text(param).unwrap_or_default()),
+        )
+    };
+    let lift_scaling = match p.text("lift_scaling").map(|s| s.to_ascii_lowercase()) {
+        None => LiftScaling::Trim,
+        Some(s) if s == "trim" => LiftScaling::Trim,
+        Some(s) if s == "as-given" || s == "as_given" => LiftScaling::AsGiven,
+        Some(_) => return Err(option("lift_scaling", "trim or as-given")),
+    };
+    let method = match p.text("method") {
+        None => MethodKind::Standard,
+        Some(s) => MethodKind::parse(&s).ok_or_else(|| option("method", "standard or baruna-thesis"))?,
+    };
+    let cases_mode = match p.text("cases") {
+        None => CasesMode::Generated,
+        Some(s) => CasesMode::parse(&s).ok_or_else(|| option("cases", "generated, explicit or both"))?,
+    };
+    let layout = BoxLayout { front_spar_frac: front, rear_spar_frac: rear, reference_axis_frac };
+
+    let stations_table = sheets.required_table("Stations")?;
+    let stations = read_stations(&stations_table, span_m, &layout, &mut warnings)?;
+    let semi_span = 0.5 * span_m;
+    if let Some(last) = stations.last() {
+        let tol = 1e-6 * semi_span;
+        if last.y_m > semi_span + tol {
+            return Err(InputError::new(
+                Location::cell(&stations_table.file, &stations_table.sheet, last.source_row, stations_table.columns[0].index),
+                format!("station y = {} m lies beyond the semi-span b/2 = {semi_span} m", last.y_m),
+            ));
+        }
+        if last.y_m < semi_span - tol {
+            warnings.push(format!(
+                "the last station (y = {:.4} m) is inboard of the tip b/2 = {semi_span:.4} m: loads outboard of it are not modelled",
+                last.y_m
+            ));
+        }
+    }
+    let y_root = stations.first().map(|s| s.y_m).unwrap_or(0.0);
+    let y_tip = stations.last().map(|s| s.y_m).unwrap_or(0.0);
+
+    let tanks = match sheets.table("Fuel")? {
+        Some(t) => read_tanks(&t, y_root, y_tip)?,
+        None => vec![],
+    };
+    let point_masses = match sheets.table("PointMasses")? {
+        Some(t) => read_point_masses(&t, &stations, y_root, y_tip, &mut warnings)?,
+        None => vec![],
+    };
+    let mass_cases = match sheets.table("MassCases")? {
+        Some(t) => read_mass_cases(&t, &tanks, mtow_kg)?,
+        None => {
+            let mut v = vec![MassCase { name: "MTOW".into(), mass_kg: mtow_kg, fuel_fill: vec![1.0; tanks.len()] }];
+            if let Some(z) = mzfw_kg {
+                v.push(MassCase { name: "MZFW".into(), mass_kg: z, fuel_fill: vec![0.0; tanks.len()] });
+            }
+            v
+        }
+    };
+    for pm in &point_masses {
+        if let Some(list) = &pm.cases {
+            for c in list {
+                if !mass_cases.iter().any(|m| m.name.eq_ignore_ascii_case(c)) {
+                    warnings.push(format!("point mass '{}' names mass case '{c}', which does not exist", pm.name));
+                }
+            }
+        }
+    }
+    let explicit_cases = match sheets.table("LoadCases")? {
+        Some(t) => read_load_cases(&t, &mass_cases)?,
+        None => vec![],
+    };
+    if matches!(cases_mode, CasesMode::Explicit) && explicit_cases.is_empty() {
+        return Err(InputError::new(
+            p.location("cases").cloned().unwrap_or_else(|| sheet_loc.clone()),
+            "cases = explicit, but there is no LoadCases sheet with cases",
+        ));
+    }
+    let gauges = match sheets.table("Gauges")? {
+        Some(t) => read_gauges(&t)?,
+        None => StandardGauges::default(),
+    };
+
+    Ok(Aircraft {
+        name,
+        regulation,
+        mtow_kg,
+        mzfw_kg,
+        mlw_kg,
+        s_ref_m2,
+        span_m,
+        mac_m,
+        cl_alpha_per_rad,
+        cl_max,
+        cl_min,
+        speeds,
+        zmo_m,
+        altitudes_m,
+        n_pos: p.number("n_pos")?,
+        n_neg: p.number("n_neg")?,
+        safety_factor,
+        layout,
+        stiffening,
+        materials,
+        buckling,
+        min_gauge,
+        gauges,
+        wing_lift_fraction,
+        lift_scaling,
+        method,
+        cases_mode,
+        stations,
+        tanks,
+        point_masses,
+        mass_cases,
+        explicit_cases,
+        warnings,
+    })
+}
+
+/// The aircraft name default: the input's file stem (`aircraft/baruna.xlsx` -> `baruna`).
+pub fn file_stem(path: &Path) -> String {
+    path.file_stem().and_then(|s| s.to_str()).unwrap_or("aircraft").to_string()
+}
+
+/// A check on a value read from a table cell.
+fn check(table: &Table, row: &TableRow, col: usize, ok: bool, message: impl FnOnce() -> String) -> Result<(), InputError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(InputError::new(table.location(row, col), message()))
+    }
+}
+
+fn read_stations(
+    t: &Table,
+    span_m: f64,
+    layout: &BoxLayout,
+    warnings: &mut Vec<String>,
+) -> Result<Vec<Station>, InputError> {
+    if t.rows.len() < 2 {
+        return Err(InputError::new(
+            Location::sheet(&t.file, &t.sheet),
+            format!("expected at least 2 stations (root and tip), found {}", t.rows.len()),
+        ));
+    }
+    if t.rows.len() > MAX_STATIONS {
+        return Err(InputError::new(
+            Location::sheet(&t.file, &t.sheet),
+            format!("{} stations: wingbox accepts at most {MAX_STATIONS}", t.rows.len()),
+        ));
+    }
+    if t.rows_after_blank > 0 {
+        warnings.push(format!(
+            "{}: {}: {} row(s) after the first blank row are ignored",
+            t.file, t.sheet, t.rows_after_blank
+        ));
+    }
+    let (ycol, y_is_eta) = match (t.find("y"), t.find("eta")) {
+        (Some(c), _) => (c, false),
+        (None, Some(c)) => (c, true),
+        (None, None) => {
+            let e = t.missing("y", "y [m]");
+            return Err(if e.hint.is_some() {
+                e
+            } else {
+                e.with_hint("give 'y [m]' (distance from the centreline) or 'eta [-]' (fraction of the semi-span)")
+            });
+        }
+    };
+    let chord = t.require("chord", "chord [m]")?;
+    let cl = t.require("cl", "cl [-]")?;
+    let opt = |k: &str| t.find(k);
+    let (x_le, cm, x_ac, hf, hr, tc, mass, x_cg) =
+        (opt("x_le"), opt("cm"), opt("x_ac"), opt("h_front"), opt("h_rear"), opt("t_c"), opt("mass"), opt("x_cg"));
+    match (hf, hr) {
+        (Some(_), None) => return Err(t.missing("h_rear", "h_rear [m]")),
+        (None, Some(_)) => return Err(t.missing("h_front", "h_front [m]")),
+        _ => {}
+    }
+    if hf.is_none() && tc.is_none() {
+        return Err(InputError::new(
+            Location::sheet(&t.file, &t.sheet).with_row(t.header_row),
+            "missing spar depths: expected columns 'h_front [m]' and 'h_rear [m]', or 't_c [-]'",
+        ));
+    }
+    if hf.is_none() {
+        warnings.push(format!(
+            "spar depths from t_c with the NACA 4-digit thickness form: h_front = {:.4}·t_c·c, h_rear = {:.4}·t_c·c",
+            naca4_thickness_shape(layout.front_spar_frac),
+            naca4_thickness_shape(layout.rear_spar_frac)
+        ));
+    }
+    let design_cols = [
+        opt("t_skin_upper"),
+        opt("t_skin_lower"),
+        opt("t_web_front"),
+        opt("t_web_rear"),
+        opt("t_rib"),
+    ];
+    let num = |row: &TableRow, c: Option<usize>, dim: D, default: f64| -> Result<f64, InputError> {
+        match c {
+            Some(c) => Ok(t.number(row, c, dim)?.unwrap_or(default)),
+            None => Ok(default),
+        }
+    };
+    let mut out: Vec<Station> = Vec::with_capacity(t.rows.len());
+    for row in &t.rows {
+        let y_raw = t.required_number(row, ycol, if y_is_eta { D::Dimensionless } else { D::Length })?;
+        let y_m = if y_is_eta { y_raw * 0.5 * span_m } else { y_raw };
+        check(t, row, ycol, y_m >= 0.0, || format!("expected y ≥ 0 (the starboard half wing), found {y_raw}"))?;
+        if let Some(prev) = out.last() {
+            check(t, row, ycol, y_m > prev.y_m, || {
+                format!("stations must increase strictly in y: {y_raw} follows {} (row {})", if y_is_eta { prev.y_m / (0.5 * span_m) } else { prev.y_m }, prev.source_row)
+            })?;
+        }
+        let chord_m = t.required_number(row, chord, D::Length)?;
+        check(t, row, chord, chord_m > 0.0, || format!("expected a positive chord, found {chord_m}"))?;
+        let cl_v = t.required_number(row, cl, D::Dimensionless)?;
+        let (h_front_m, h_rear_m) = match (hf, hr) {
+            (Some(f), Some(r)) => {
+                let a = t.required_number(row, f, D::Length)?;
+                let b = t.required_number(row, r, D::Length)?;
+                check(t, row, f, a > 0.0, || format!("expected a positive front spar depth, found {a}"))?;
+                check(t, row, r, b > 0.0, || format!("expected a positive rear spar depth, found {b}"))?;
+                (a, b)
+            }
+            _ => {
+                let c = tc.unwrap_or(0);
+                let r = t.required_number(row, c, D::Dimensionless)?;
+                check(t, row, c, r > 0.0 && r < 1.0, || format!("expected a thickness ratio t_c in (0, 1), found {r}"))?;
+                (
+                    r * chord_m * naca4_thickness_shape(layout.front_spar_frac),
+                    r * chord_m * naca4_thickness_shape(layout.rear_spar_frac),
+                )
+            }
+        };
+        let mass_kg_per_m = num(row, mass, D::MassPerLength, 0.0)?;
+        if let Some(c) = mass {
+            check(t, row, c, mass_kg_per_m >= 0.0, || format!("expected a mass per span ≥ 0, found {mass_kg_per_m}"))?;
+        }
+        let design_at = |i: usize| -> Result<Option<f64>, InputError> {
+            match design_cols[i] {
+                Some(c) => {
+                    let v = t.number(row, c, D::Length)?;
+                    if let Some(x) = v {
+                        check(t, row, c, x > 0.0, || format!("expected a positive thickness, found {x}"))?;
+                    }
+                    Ok(v)
+                }
+                None => Ok(None),
+            }
+        };
+        let design = DesignThickness {
+            t_skin_upper_m: design_at(0)?,
+            t_skin_lower_m: design_at(1)?,
+            t_web_front_m: design_at(2)?,
+            t_web_rear_m: design_at(3)?,
+            t_rib_m: design_at(4)?,
+        };
+        out.push(Station {
+            y_m,
+            chord_m,
+            x_le_m: num(row, x_le, D::Length, 0.0)?,
+            cl: cl_v,
+            cm: num(row, cm, D::Dimensionless, 0.0)?,
+            x_ac_frac: num(row, x_ac, D::Dimensionless, 0.25)?,
+            h_front_m,
+            h_rear_m,
+            mass_kg_per_m,
+            x_cg_frac: num(row, x_cg, D::Dimensionless, 0.40)?,
+            design,
+            source_row: row.sheet_row,
+        });
+    }
+    Ok(out)
+}
+
+fn read_materials(sheets: &SheetSet) -> Result<Vec<Material>, InputError> {
+    let Some(t) = sheets.table("Materials")? else { return Ok(vec![]) };
+    let name = t.require("name", "name")?;
+    let e = t.require("e", "E [Pa]")?;
+    let nu = t.require("nu", "nu [-]")?;
+    let rho = t.require("density", "density [kg/m3]")?;
+    let fty = t.require("fty", "Fty [Pa]")?;
+    let ftu = t.require("ftu", "Ftu [Pa]")?;
+    let (g, fcy, fsu, src) = (t.find("g"), t.find("fcy"), t.find("fsu"), t.find("source"));
+    let mut out: Vec<Material> = Vec::new();
+    for row in &t.rows {
+        let Some(n) = t.text(row, name)? else {
+            return Err(InputError::new(t.location(row, name), "expected a material name, found an empty cell"));
+        };
+        if out.iter().any(|m| material_key(&m.name) == material_key(&n)) {
+            return Err(InputError::new(t.location(row, name), format!("material '{n}' defined twice")));
+        }
+        let positive = |c: usize, what: &str| -> Result<f64, InputError> {
+            let v = t.required_number(row, c, D::Pressure)?;
+            check(&t, row, c, v > 0.0, || format!("expected a positive {what}, found {v}"))?;
+            Ok(v)
+        };
+        let e_pa = positive(e, "Young's modulus")?;
+        let nu_v = t.required_number(row, nu, D::Dimensionless)?;
+        check(&t, row, nu, nu_v > 0.0 && nu_v < 0.5, || format!("expected Poisson's ratio in (0, 0.5), found {nu_v}"))?;
+        let density = t.required_number(row, rho, D::Density)?;
+        check(&t, row, rho, density > 0.0, || format!("expected a positive density, found {density}"))?;
+        let source = match src {
+            Some(c) => t.text(row, c)?.unwrap_or_default(),
+            None => String::new(),
+        };
+        let mut m = Material::with_defaults(
+            &n,
+            e_pa,
+            nu_v,
+            density,
+            positive(fty, "Fty")?,
+            positive(ftu, "Ftu")?,
+            if source.is_empty() { "Materials sheet" } else { &source },
+        );
+        if let Some(c) = g {
+            if t.number(row, c, D::Pressure)?.is_some() {
+                m.g_pa = positive(c, "shear modulus")?;
+            }
+        }
+        if let Some(c) = fcy {
+            if t.number(row, c, D::Pressure)?.is_some() {
+                m.fcy_pa = positive(c, "Fcy")?;
+            }
+        }
+        if let Some(c) = fsu {
+            if t.number(row, c, D::Pressure)?.is_some() {
+                m.fsu_pa = positive(c, "Fsu")?;
+            }
+        }
+        out.push(m);
+    }
+    Ok(out)
+}
+
+fn read_tanks(t: &Table, y_root: f64, y_tip: f64) -> Result<Vec<FuelTank>, InputError> {
+    let name = t.require("tank", "tank")?;
+    let ys = t.require("y_start", "y_start [m]")?;
+    let ye = t.require("y_end", "y_end [m]")?;
+    let cap = t.require("capacity", "capacity [kg]")?;
+    let usable = t.find("usable");
+    let mut out: Vec<FuelTank> = Vec::new();
+    for row in &t.rows {
+        let n = t.text(row, name)?.unwrap_or_else(|| format!("tank{}", out.len() + 1));
+        let a = t.required_number(row, ys, D::Length)?;
+        let b = t.required_number(row, ye, D::Length)?;
+        let tol = 1e-9 * y_tip.max(1.0);
+        check(t, row, ys, a >= y_root - tol && a < y_tip, || format!("tank start y = {a} m must lie on the wing ({y_root}..{y_tip} m)"))?;
+        check(t, row, ye, b > a && b <= y_tip + tol, || format!("tank end y = {b} m must lie outboard of its start ({a} m) and not beyond the last station ({y_tip} m)"))?;
+        let c = t.required_number(row, cap, D::Mass)?;
+        check(t, row, cap, c >= 0.0, || format!("expected a capacity ≥ 0, found {c}"))?;
+        let u = match usable {
+            Some(col) => {
+                let v = t.number(row, col, D::Dimensionless)?.unwrap_or(1.0);
+                check(t, row, col, v > 0.0 && v <= 1.0, || format!("expected a usable fraction in (0, 1], found {v}"))?;
+                v
+            }
+            None => 1.0,
+        };
+        if out.iter().any(|o| o.name.eq_ignore_ascii_case(&n)) {
+            return Err(InputError::new(t.location(row, name), format!("tank '{n}' defined twice")));
+        }
+        out.push(FuelTank { name: n, y_start_m: a.max(y_root), y_end_m: b.min(y_tip), capacity_kg: c, usable_frac: u });
+    }
+    Ok(out)
+}
+
+/// Linear interpolation of a station quantity at `y` (clamped to the station range).
+pub fn interpolate_station(stations: &[Station], y: f64, f: impl Fn(&Station) -> f64) -> f64 {
+    let i = stations.partition_point(|s| s.y_m <= y);
+    if i == 0 {
+        return f(&stations[0]);
+    }
+    if i >= stations.len() {
+        return f(&stations[stations.len() - 1]);
+    }
+    let (a, b) = (&stations[i - 1], &stations[i]);
+    let w = (y - a.y_m) / (b.y_m - a.y_m);
+    f(a) + w * (f(b) - f(a))
+}
+
+fn read_point_masses(
+    t: &Table,
+    stations: &[Station],
+    y_root: f64,
+    y_tip: f64,
+    warnings: &mut Vec<String>,
+) -> Result<Vec<PointMass>, InputError> {
+    let name = t.require("name", "name")?;
+    let ycol = t.require("y", "y [m]")?;
+    let mcol = t.require("mass", "mass [kg]")?;
+    let (xcol, xc_col, cases_col) = (t.find("x"), t.find("x_c"), t.find("cases"));
+    let mut out = Vec::new();
+    for row in &t.rows {
+        let n = t.text(row, name)?.unwrap_or_else(|| format!("mass{}", out.len() + 1));
+        let y = t.required_number(row, ycol, D::Length)?;
+        let tol = 1e-9 * y_tip.max(1.0);
+        check(t, row, ycol, y >= y_root - tol && y <= y_tip + tol, || format!("point mass '{n}' at y = {y} m lies outside the stations ({y_root}..{y_tip} m)"))?;
+        let m = t.required_number(row, mcol, D::Mass)?;
+        check(t, row, mcol, m >= 0.0, || format!("expected a mass ≥ 0, found {m}"))?;
+        let x_abs = match xcol {
+            Some(c) => t.number(row, c, D::Length)?,
+            None => None,
+        };
+        let x_m = match (x_abs, xc_col) {
+            (Some(x), _) => x,
+            (None, Some(c)) => match t.number(row, c, D::Dimensionless)? {
+                Some(f) => interpolate_station(stations, y, |s| s.x_le_m + f * s.chord_m),
+                None => on_reference_axis(&n, y, stations, warnings),
+            },
+            (None, None) => on_reference_axis(&n, y, stations, warnings),
+        };
+        let cases = match cases_col {
+            Some(c) => t.text(row, c)?.map(|s| {
+                s.split([',', ';']).map(|p| p.trim().to_string()).filter(|p| !p.is_empty()).collect::<Vec<_>>()
+            }),
+            None => None,
+        };
+        out.push(PointMass { name: n, y_m: y.clamp(y_root, y_tip), x_m, mass_kg: m, cases });
+    }
+    Ok(out)
+}
+
+/// x of the reference axis at y, used (with a warning) when a point mass gives no x.
+fn on_reference_axis(name: &str, y: f64, stations: &[Station], warnings: &mut Vec<String>) -> f64 {
+    warnings.push(format!("point mass '{name}' has no x or x_c: placed at x_c = 0.25 (no better guess)"));
+    interpolate_station(stations, y, |s| s.x_le_m + 0.25 * s.chord_m)
+}
+
+fn read_mass_cases(t: &Table, tanks: &[FuelTank], mtow_kg: f64) -> Result<Vec<MassCase>, InputError> {
+    let name = t.require("case", "case")?;
+    let mass = t.require("mass", "mass [kg]")?;
+    let fuel_all = t.find("fuel");
+    let per_tank: Vec<Option<usize>> = tanks.iter().map(|tk| t.find(&format!("fuel:{}", tk.name))).collect();
+    for (ci, c) in t.columns.iter().enumerate() {
+        if let Some(tank) = c.key.strip_prefix("fuel:") {
+            if !tanks.iter().any(|tk| tk.name.eq_ignore_ascii_case(tank.trim())) {
+                return Err(InputError::new(t.header_location(ci), format!("column '{}' names a tank that the Fuel sheet does not define", c.raw)));
+            }
+        }
+    }
+    let mut out: Vec<MassCase> = Vec::new();
+    for row in &t.rows {
+        let Some(n) = t.text(row, name)? else {
+            return Err(InputError::new(t.location(row, name), "expected a mass-case name, found an empty cell"));
+        };
+        if out.iter().any(|m| m.name.eq_ignore_ascii_case(&n)) {
+            return Err(InputError::new(t.location(row, name), format!("mass case '{n}' defined twice")));
+        }
+        let m = t.required_number(row, mass, D::Mass)?;
+        check(t, row, mass, m > 0.0, || format!("expected a positive mass, found {m}"))?;
+        check(t, row, mass, m <= mtow_kg * (1.0 + 1e-12), || format!("mass case '{n}' ({m} kg) exceeds mtow ({mtow_kg} kg)"))?;
+        let all = match fuel_all {
+            Some(c) => t.number(row, c, D::Dimensionless)?,
+            None => None,
+        };
+        let mut fill = Vec::with_capacity(tanks.len());
+        for (i, _) in tanks.iter().enumerate() {
+            let (v, col) = match (per_tank[i], all) {
+                (Some(c), _) => (t.number(row, c, D::Dimensionless)?.or(all).unwrap_or(0.0), Some(c)),
+                (None, Some(a)) => (a, fuel_all),
+                (None, None) => (0.0, None),
+            };
+            if let Some(c) = col {
+                check(t, row, c, (0.0..=1.0).contains(&v), || format!("expected a fill fraction in [0, 1], found {v}"))?;
+            }
+            fill.push(v);
+        }
+        let fuel_kg: f64 = tanks.iter().zip(&fill).map(|(tk, f)| 2.0 * tk.usable_kg() * f).sum();
+        check(t, row, mass, fuel_kg <= m, || format!("mass case '{n}': the wing fuel of both wings ({fuel_kg:.1} kg) exceeds the aircraft mass ({m} kg)"))?;
+        out.push(MassCase { name: n, mass_kg: m, fuel_fill: fill });
+    }
+    if out.is_empty() {
+        return Err(InputError::new(Location::sheet(&t.file, &t.sheet), "the MassCases sheet has no cases"));
+    }
+    Ok(out)
+}
+
+fn read_load_cases(t: &Table, mass_cases: &[MassCase]) -> Result<Vec<LoadCaseSpec>, InputError> {
+    let name = t.require("case", "case")?;
+    let mc = t.require("mass_case", "mass_case")?;
+    let n = t.require("n", "n [-]")?;
+    let v = t.require("v", "v [m/s]")?;
+    let alt = t.find("altitude");
+    let mut out: Vec<LoadCaseSpec> = Vec::new();
+    for row in &t.rows {
+        let Some(id) = t.text(row, name)? else {
+            return Err(InputError::new(t.location(row, name), "expected a case name, found an empty cell"));
+        };
+        if out.iter().any(|c| c.id.eq_ignore_ascii_case(&id)) {
+            return Err(InputError::new(t.location(row, name), format!("load case '{id}' defined twice")));
+        }
+        let Some(m) = t.text(row, mc)? else {
+            return Err(InputError::new(t.location(row, mc), "expected a mass-case name, found an empty cell"));
+        };
+        if !mass_cases.iter().any(|c| c.name.eq_ignore_ascii_case(&m)) {
+            let names: Vec<&str> = mass_cases.iter().map(|c| c.name.as_str()).collect();
+            return Err(InputError::new(t.location(row, mc), format!("unknown mass case '{m}' (known: {})", names.join(", "))));
+        }
+        let nv = t.required_number(row, n, D::Dimensionless)?;
+        check(t, row, n, nv.abs() <= 20.0, || format!("expected a limit load factor between −20 and 20, found {nv}"))?;
+        let vv = t.required_number(row, v, D::Velocity)?;
+        check(t, row, v, vv > 0.0, || format!("expected a positive speed, found {vv}"))?;
+        let h = match alt {
+            Some(c) => t.number(row, c, D::Length)?.unwrap_or(0.0),
+            None => 0.0,
+        };
+        out.push(LoadCaseSpec { id, mass_case: m, n: nv, v_eas_mps: vv, altitude_m: h });
+    }
+    Ok(out)
+}
+
+fn read_gauges(t: &Table) -> Result<StandardGauges, InputError> {
+    let comp = t.require("component", "component")?;
+    let tc = t.require("t", "t [mm]")?;
+    let mut g = StandardGauges::default();
+    for row in &t.rows {
+        let c = t.text(row, comp)?.unwrap_or_default().to_ascii_lowercase();
+        let v = t.required_number(row, tc, D::Length)?;
+        check(t, row, tc, v > 0.0, || format!("expected a positive gauge, found {v}"))?;
+        match c.as_str() {
+            "skin" | "cover" | "skins" => g.skin_m.push(v),
+            "web" | "spar" | "webs" => g.web_m.push(v),
+            "rib" | "ribs" => g.rib_m.push(v),
+            "all" | "" => {
+                g.skin_m.push(v);
+                g.web_m.push(v);
+                g.rib_m.push(v);
+            }
+            other => {
+                return Err(InputError::new(t.location(row, comp), format!("expected skin, web, rib or all in 'component', found \"{other}\"")))
+            }
+        }
+    }
+    for list in [&mut g.skin_m, &mut g.web_m, &mut g.rib_m] {
+        list.sort_by(f64::total_cmp);
+        list.dedup();
+    }
+    Ok(g)
+}

@@ -1,0 +1,206 @@
+//! Shear V, bending M_x and pitching M_y along the span for one mass case, split into three
+//! parts that scale with the flight condition: the lift shape cl·c (× lift scale k), the
+//! inertia of unit load factor (× n) and the section pitching moment c²·cm (× q).
+//!
+//! For a station i, over everything outboard (DESIGN §5; a point load at a station counts as
+//! outboard):
+//!
+//! ```text
+//! V_i   = ∫ p dη + Σ P_k
+//! M_x,i = ∫ p (η − y_i) dη + Σ P_k (y_k − y_i)
+//! M_y,i = ∫ p (x_ref,i − x_p(η)) dη + ∫ c² cm dη + Σ P_k (x_ref,i − x_k)
+//! ```
+//!
+//! evaluated from the tip inwards, segment by segment: M_x,j = M_x,j+1 + V_j+1 (y_j+1 − y_j)
+//! + ∫_seg p (η − y_j) dη, and likewise for M_y with the reference-axis shift
+//! x_ref,j − x_ref,j+1. Segments are split at tank ends, so the fuel distribution (a step at
+//! each tank end) is integrated exactly as well.
+
+use crate::loads::quadrature::gauss3;
+use crate::model::{Aircraft, MassCase, G0_MPS2};
+
+/// V, M_x, M_y per station for one load component.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Resultants {
+    /// Shear [N per unit multiplier].
+    pub v: Vec<f64>,
+    /// Bending about the aircraft x axis, up-bending positive [N m per unit multiplier].
+    pub mx: Vec<f64>,
+    /// Pitching about the y axis through the station's reference point, nose-up positive
+    /// [N m per unit multiplier].
+    pub my: Vec<f64>,
+}
+
+impl Resultants {
+    fn zeros(n: usize) -> Resultants {
+        Resultants { v: vec![0.0; n], mx: vec![0.0; n], my: vec![0.0; n] }
+    }
+}
+
+/// The three parts of the loads of one mass case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadBasis {
+    /// From the running lift shape cl·c [per unit k, with k in N/m² so that l = k·cl·c].
+    pub lift: Resultants,
+    /// From the inertia at n = 1: −g0 × (wing + fuel running mass, point masses) [per unit n].
+    pub inertia: Resultants,
+    /// From the section pitching moment c²·cm [per unit q in Pa]; only M_y is non-zero.
+    pub moment: Resultants,
+    /// ∫ cl·c dy over the half wing [m²], for trimming.
+    pub lift_shape_integral_m2: f64,
+    /// Wing structure + systems mass of the half wing [kg].
+    pub wing_mass_kg: f64,
+    /// Fuel mass of the half wing in this mass case [kg].
+    pub fuel_mass_kg: f64,
+    /// Point masses on the half wing in this mass case [kg].
+    pub point_mass_kg: f64,
+}
+
+/// Per-tank running fuel mass law: within a tank, fuel per unit span ∝ box area b(y)·h(y)
+/// (DESIGN §4), at the box centroid.
+fn box_area_m2(ac: &Aircraft, j: usize, w: f64) -> f64 {
+    let (a, b) = (&ac.stations[j], &ac.stations[j + 1]);
+    let lin = |p: f64, q: f64| p + w * (q - p);
+    let chord = lin(a.chord_m, b.chord_m);
+    let depth = 0.5 * (lin(a.h_front_m, b.h_front_m) + lin(a.h_rear_m, b.h_rear_m));
+    ac.layout.box_width_m(chord) * depth
+}
+
+/// Segment j split at tank ends: the sub-interval bounds in y.
+fn sub_intervals(ac: &Aircraft, j: usize) -> Vec<f64> {
+    let (y0, y1) = (ac.stations[j].y_m, ac.stations[j + 1].y_m);
+    let mut cuts = vec![y0, y1];
+    for t in &ac.tanks {
+        for y in [t.y_start_m, t.y_end_m] {
+            if y > y0 && y < y1 {
+                cuts.push(y);
+            }
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    cuts
+}
+
+/// ∫ b·h dy over each tank [m³] (the box volume inside it).
+pub fn tank_box_volumes_m3(ac: &Aircraft) -> Vec<f64> {
+    let mut vol = vec![0.0; ac.tanks.len()];
+    for j in 0..ac.stations.len().saturating_sub(1) {
+        let (y0, y1) = (ac.stations[j].y_m, ac.stations[j + 1].y_m);
+        let cuts = sub_intervals(ac, j);
+        for s in cuts.windows(2) {
+            let mid = 0.5 * (s[0] + s[1]);
+            for (t, tank) in ac.tanks.iter().enumerate() {
+                if mid > tank.y_start_m && mid < tank.y_end_m {
+                    for (y, wt) in gauss3(s[0], s[1]) {
+                        vol[t] += wt * box_area_m2(ac, j, (y - y0) / (y1 - y0));
+                    }
+                }
+            }
+        }
+    }
+    vol
+}
+
+impl LoadBasis {
+    /// Build the basis of mass case `mc` of `ac`.
+    pub fn new(ac: &Aircraft, mc: &MassCase) -> LoadBasis {
+        let st = &ac.stations;
+        let n = st.len();
+        let layout = &ac.layout;
+        let x_ref: Vec<f64> = st.iter().map(|s| s.x_le_m + layout.reference_axis_frac * s.chord_m).collect();
+        let box_centroid_frac = 0.5 * (layout.front_spar_frac + layout.rear_spar_frac);
+        let volumes = tank_box_volumes_m3(ac);
+        // fuel mass per unit box volume in each tank [kg/m³]
+        let fuel_density: Vec<f64> = ac
+            .tanks
+            .iter()
+            .zip(&volumes)
+            .zip(&mc.fuel_fill)
+            .map(|((t, v), fill)| if *v > 0.0 { t.usable_kg() * fill / v } else { 0.0 })
+            .collect();
+
+        let mut lift = Resultants::zeros(n);
+        let mut inertia = Resultants::zeros(n);
+        let mut moment = Resultants::zeros(n);
+        let mut lift_shape_integral_m2 = 0.0;
+        let mut wing_mass_kg = 0.0;
+        let mut fuel_mass_kg = 0.0;
+
+        // point loads per unit n, assigned to the segment whose [y_j, y_j+1) holds them;
+        // a load at the tip station belongs to the tip itself
+        let carried: Vec<_> = ac.point_masses.iter().filter(|p| p.carried_in(&mc.name)).collect();
+        let point_mass_kg = carried.iter().map(|p| p.mass_kg).sum();
+
+        // tip station: only point loads exactly at it
+        for p in carried.iter().filter(|p| p.y_m >= st[n - 1].y_m) {
+            let f = -G0_MPS2 * p.mass_kg;
+            inertia.v[n - 1] += f;
+            inertia.my[n - 1] += f * (x_ref[n - 1] - p.x_m);
+        }
+
+        for j in (0..n - 1).rev() {
+            let (a, b) = (&st[j], &st[j + 1]);
+            let (y0, y1) = (a.y_m, b.y_m);
+            let len = y1 - y0;
+            let lin = |w: f64, p: f64, q: f64| p + w * (q - p);
+            // segment integrals about station j
+            let (mut lf, mut lmx, mut lmy) = (0.0, 0.0, 0.0);
+            let (mut if_, mut imx, mut imy) = (0.0, 0.0, 0.0);
+            let mut cmy = 0.0;
+            let cuts = sub_intervals(ac, j);
+            for s in cuts.windows(2) {
+                let mid = 0.5 * (s[0] + s[1]);
+                let fuel_rho: f64 = ac
+                    .tanks
+                    .iter()
+                    .zip(&fuel_density)
+                    .filter(|(t, _)| mid > t.y_start_m && mid < t.y_end_m)
+                    .map(|(_, d)| *d)
+                    .sum();
+                for (y, wt) in gauss3(s[0], s[1]) {
+                    let w = (y - y0) / len;
+                    let chord = lin(w, a.chord_m, b.chord_m);
+                    let x_le = lin(w, a.x_le_m, b.x_le_m);
+                    // lift shape cl·c at the aerodynamic centre
+                    let l = lin(w, a.cl, b.cl) * chord;
+                    let x_ac = x_le + lin(w, a.x_ac_frac, b.x_ac_frac) * chord;
+                    lf += wt * l;
+                    lmx += wt * l * (y - y0);
+                    lmy += wt * l * (x_ref[j] - x_ac);
+                    // inertia at n = 1: structure at its cg, fuel at the box centroid
+                    let m_wing = lin(w, a.mass_kg_per_m, b.mass_kg_per_m);
+                    let m_fuel = fuel_rho * box_area_m2(ac, j, w);
+                    wing_mass_kg += wt * m_wing;
+                    fuel_mass_kg += wt * m_fuel;
+                    let x_cg = x_le + lin(w, a.x_cg_frac, b.x_cg_frac) * chord;
+                    let x_fuel = x_le + box_centroid_frac * chord;
+                    let p_wing = -G0_MPS2 * m_wing;
+                    let p_fuel = -G0_MPS2 * m_fuel;
+                    if_ += wt * (p_wing + p_fuel);
+                    imx += wt * (p_wing + p_fuel) * (y - y0);
+                    imy += wt * (p_wing * (x_ref[j] - x_cg) + p_fuel * (x_ref[j] - x_fuel));
+                    // section pitching moment per unit q: c²·cm
+                    cmy += wt * chord * chord * lin(w, a.cm, b.cm);
+                }
+            }
+            lift_shape_integral_m2 += lf;
+            let dx = x_ref[j] - x_ref[j + 1];
+            let step = |r: &mut Resultants, f: f64, mx: f64, my: f64| {
+                r.v[j] = r.v[j + 1] + f;
+                r.mx[j] = r.mx[j + 1] + r.v[j + 1] * len + mx;
+                r.my[j] = r.my[j + 1] + r.v[j + 1] * dx + my;
+            };
+            step(&mut lift, lf, lmx, lmy);
+            step(&mut inertia, if_, imx, imy);
+            step(&mut moment, 0.0, 0.0, cmy);
+            for p in carried.iter().filter(|p| p.y_m >= y0 && p.y_m < y1) {
+                let f = -G0_MPS2 * p.mass_kg;
+                inertia.v[j] += f;
+                inertia.mx[j] += f * (p.y_m - y0);
+                inertia.my[j] += f * (x_ref[j] - p.x_m);
+            }
+        }
+        LoadBasis { lift, inertia, moment, lift_shape_integral_m2, wing_mass_kg, fuel_mass_kg, point_mass_kg }
+    }
+}

@@ -1,0 +1,74 @@
+//! The ultimate V, M, T of one load case: the mass case's [`LoadBasis`] scaled by the lift
+//! scale, the load factor and the dynamic pressure, then by the safety factor, then resolved
+//! into box axes.
+
+use crate::loads::basis::LoadBasis;
+use crate::loads::sweep::resolve;
+use crate::model::{Aircraft, LiftScaling, LoadCase, G0_MPS2};
+
+/// Ultimate section loads of one case, per station.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct CaseLoads {
+    /// Shear, lift up positive [N].
+    pub v_n: Vec<f64>,
+    /// Box bending moment, up-bending positive [N m].
+    pub m_nm: Vec<f64>,
+    /// Torque about the reference axis, nose-up positive [N m].
+    pub t_nm: Vec<f64>,
+}
+
+/// The lift scale k [Pa] with l(y) = k·cl(y)·c(y): with `trim`, k = n·W·f/(2∫cl·c dy) so the two
+/// panels carry n·W·f (DESIGN §4, `wing_lift_fraction` f); with `as-given`, k = q.
+pub fn lift_scale_pa(ac: &Aircraft, basis: &LoadBasis, case: &LoadCase) -> f64 {
+    match ac.lift_scaling {
+        LiftScaling::Trim => {
+            let w_n = ac.mass_cases[case.mass_case].mass_kg * G0_MPS2;
+            case.n_limit * w_n * ac.wing_lift_fraction / (2.0 * basis.lift_shape_integral_m2)
+        }
+        LiftScaling::AsGiven => case.dynamic_pressure_pa(),
+    }
+}
+
+/// Precomputed cos Λ and sin Λ of the reference axis at each station.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepTrig {
+    /// cos Λ_i.
+    pub cos: Vec<f64>,
+    /// sin Λ_i.
+    pub sin: Vec<f64>,
+}
+
+impl SweepTrig {
+    /// From sweep angles [rad].
+    pub fn new(sweep_rad: &[f64]) -> SweepTrig {
+        SweepTrig { cos: sweep_rad.iter().map(|a| a.cos()).collect(), sin: sweep_rad.iter().map(|a| a.sin()).collect() }
+    }
+}
+
+/// Fill `out` with the ultimate loads of `case` (limit × safety factor), reusing its buffers.
+pub fn case_loads_into(ac: &Aircraft, basis: &LoadBasis, trig: &SweepTrig, case: &LoadCase, out: &mut CaseLoads) {
+    let n_st = basis.lift.v.len();
+    let sf = ac.safety_factor;
+    let k = lift_scale_pa(ac, basis, case) * sf;
+    let n = case.n_limit * sf;
+    let q = case.dynamic_pressure_pa() * sf;
+    out.v_n.resize(n_st, 0.0);
+    out.m_nm.resize(n_st, 0.0);
+    out.t_nm.resize(n_st, 0.0);
+    let (l, i, c) = (&basis.lift, &basis.inertia, &basis.moment);
+    for s in 0..n_st {
+        out.v_n[s] = k * l.v[s] + n * i.v[s];
+        let mx = k * l.mx[s] + n * i.mx[s];
+        let my = k * l.my[s] + n * i.my[s] + q * c.my[s];
+        let (m, t) = resolve(mx, my, trig.cos[s], trig.sin[s]);
+        out.m_nm[s] = m;
+        out.t_nm[s] = t;
+    }
+}
+
+/// The ultimate loads of `case` as a new [`CaseLoads`].
+pub fn case_loads(ac: &Aircraft, basis: &LoadBasis, trig: &SweepTrig, case: &LoadCase) -> CaseLoads {
+    let mut out = CaseLoads::default();
+    case_loads_into(ac, basis, trig, case, &mut out);
+    out
+}

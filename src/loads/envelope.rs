@@ -1,0 +1,69 @@
+//! The per-station envelope of the ultimate V, M, T over all load cases, with the case that
+//! gives each extreme.
+
+use crate::loads::case::CaseLoads;
+
+/// Maximum and minimum of one quantity at each station, with the index of the case.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Extremes {
+    /// Largest value [SI].
+    pub max: Vec<f64>,
+    /// Case index of the largest value.
+    pub max_case: Vec<usize>,
+    /// Smallest value [SI].
+    pub min: Vec<f64>,
+    /// Case index of the smallest value.
+    pub min_case: Vec<usize>,
+}
+
+impl Extremes {
+    fn new(n: usize) -> Extremes {
+        Extremes { max: vec![f64::NEG_INFINITY; n], max_case: vec![0; n], min: vec![f64::INFINITY; n], min_case: vec![0; n] }
+    }
+    #[inline]
+    fn update(&mut self, case: usize, values: &[f64]) {
+        for (s, &v) in values.iter().enumerate() {
+            // strict comparisons: the first case reaching an extreme keeps it (stable)
+            if v > self.max[s] {
+                self.max[s] = v;
+                self.max_case[s] = case;
+            }
+            if v < self.min[s] {
+                self.min[s] = v;
+                self.min_case[s] = case;
+            }
+        }
+    }
+    /// Largest |value| at station s and its case.
+    pub fn abs_max(&self, s: usize) -> (f64, usize) {
+        if self.max[s].abs() >= self.min[s].abs() {
+            (self.max[s].abs(), self.max_case[s])
+        } else {
+            (self.min[s].abs(), self.min_case[s])
+        }
+    }
+}
+
+/// Envelope of V, M and T.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct LoadEnvelope {
+    /// Shear [N].
+    pub v: Extremes,
+    /// Bending moment [N m].
+    pub m: Extremes,
+    /// Torque [N m].
+    pub t: Extremes,
+}
+
+impl LoadEnvelope {
+    /// An empty envelope for `n` stations.
+    pub fn new(n: usize) -> LoadEnvelope {
+        LoadEnvelope { v: Extremes::new(n), m: Extremes::new(n), t: Extremes::new(n) }
+    }
+    /// Add case `case` to the envelope.
+    pub fn add(&mut self, case: usize, loads: &CaseLoads) {
+        self.v.update(case, &loads.v_n);
+        self.m.update(case, &loads.m_nm);
+        self.t.update(case, &loads.t_nm);
+    }
+}
