@@ -1,1 +1,225 @@
-//! Covers, spar webs, ribs, gauges, margins of safety and mass (DESIGN §5).
+//! Covers, spar webs, ribs, gauges, margins of safety and mass (DESIGN §5): from the load
+//! envelope and the per-case loads to thicknesses, governing criteria and cases, margins, and
+//! the box mass.
+
+pub mod component;
+pub mod covers;
+pub mod criteria;
+pub mod gauges;
+pub mod mass;
+pub mod ribs;
+pub mod webs;
+
+pub use component::ComponentResult;
+pub use criteria::{Check, Criterion};
+pub use mass::MassBreakdown;
+
+use serde::Serialize;
+
+use crate::loads::SpanLoads;
+use crate::model::{Aircraft, BoxSection};
+use covers::{CoverLoads, CoverPanel};
+use mass::StationThickness;
+use ribs::RibPanel;
+use webs::WebPanel;
+
+/// The five sized components at every station.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Components<T> {
+    /// Upper cover skin.
+    pub skin_upper: Vec<T>,
+    /// Lower cover skin.
+    pub skin_lower: Vec<T>,
+    /// Front spar web.
+    pub web_front: Vec<T>,
+    /// Rear spar web.
+    pub web_rear: Vec<T>,
+    /// Rib web.
+    pub rib: Vec<T>,
+}
+
+impl<T> Default for Components<T> {
+    fn default() -> Self {
+        Components { skin_upper: vec![], skin_lower: vec![], web_front: vec![], web_rear: vec![], rib: vec![] }
+    }
+}
+
+impl<T> Components<T> {
+    /// (name, values) for each component, in output order.
+    pub fn iter(&self) -> [(&'static str, &Vec<T>); 5] {
+        [
+            ("skin_upper", &self.skin_upper),
+            ("skin_lower", &self.skin_lower),
+            ("web_front", &self.web_front),
+            ("web_rear", &self.web_rear),
+            ("rib", &self.rib),
+        ]
+    }
+}
+
+/// Design loads of the components at each station (ultimate).
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct DesignLoads {
+    /// Upper cover end loads.
+    pub upper: Vec<CoverLoads>,
+    /// Lower cover end loads.
+    pub lower: Vec<CoverLoads>,
+    /// Front web design |q| [N/m] and its case.
+    pub q_front: Vec<(f64, usize)>,
+    /// Rear web design |q| [N/m] and its case.
+    pub q_rear: Vec<(f64, usize)>,
+    /// Rib crushing load [N] and its case (of |M|).
+    pub f_crush: Vec<(f64, usize)>,
+}
+
+/// The sizing of the whole half wing.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sizing {
+    /// Box sections per station.
+    pub sections: Vec<BoxSection>,
+    /// Design loads per station.
+    pub loads: DesignLoads,
+    /// Sized components.
+    pub sized: Components<ComponentResult>,
+    /// Checks of the as-designed thicknesses, where given.
+    pub design: Components<Option<Vec<Check>>>,
+    /// Mass of the sized box.
+    pub mass: MassBreakdown,
+    /// Mass of the as-designed box (when every station gives every thickness).
+    pub design_mass: Option<MassBreakdown>,
+    /// Warnings (gauges exceeded, …).
+    pub warnings: Vec<String>,
+}
+
+/// The cover end loads of a station from the bending envelope: up-bending (M > 0) compresses
+/// the upper cover and stretches the lower one (DESIGN §3 signs).
+fn cover_loads(m_max: f64, max_case: usize, m_min: f64, min_case: usize, sec: &BoxSection) -> (CoverLoads, CoverLoads) {
+    let up = covers::end_load_npm(m_max.max(0.0), sec.width_m, sec.depth_m);
+    let down = covers::end_load_npm((-m_min).max(0.0), sec.width_m, sec.depth_m);
+    (
+        CoverLoads { compression_npm: up, compression_case: max_case, tension_npm: down, tension_case: min_case },
+        CoverLoads { compression_npm: down, compression_case: min_case, tension_npm: up, tension_case: max_case },
+    )
+}
+
+/// Size every component at every station from `loads` (ultimate), and check the as-designed
+/// thicknesses where the Stations sheet gives them.
+pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
+    let sections = ac.sections();
+    let n = sections.len();
+    let env = &loads.envelope;
+    let m = &ac.materials;
+    let g = &ac.min_gauge;
+    let panel = CoverPanel {
+        stringer_pitch_m: ac.stiffening.stringer_pitch_m,
+        smeared_stringer_m: ac.stiffening.stringer_area_m2 / ac.stiffening.stringer_pitch_m,
+        k_skin: ac.buckling.k_skin,
+        skin: &m.skin,
+        safety_factor: ac.safety_factor,
+    };
+    let mut design_loads = DesignLoads::default();
+    let mut sized = Components::default();
+    let mut design = Components::default();
+    let mut warnings = Vec::new();
+
+    // web shear flows: the largest |q| of each web over all cases (same-case V and T)
+    let mut q_front = vec![(0.0f64, 0usize); n];
+    let mut q_rear = vec![(0.0f64, 0usize); n];
+    for (ci, cl) in loads.cases.iter().enumerate() {
+        for (s, sec) in sections.iter().enumerate() {
+            let (qf, qr) = webs::web_shear_flows_npm(cl.v_n[s], cl.t_nm[s], sec.h_front_m, sec.h_rear_m, sec.enclosed_area_m2);
+            if qf.abs() > q_front[s].0 {
+                q_front[s] = (qf.abs(), ci);
+            }
+            if qr.abs() > q_rear[s].0 {
+                q_rear[s] = (qr.abs(), ci);
+            }
+        }
+    }
+
+    for (s, (sec, st)) in sections.iter().zip(&ac.stations).enumerate() {
+        let (up, lo) = cover_loads(env.m.max[s], env.m.max_case[s], env.m.min[s], env.m.min_case[s], sec);
+        let upper = covers::size_cover(&up, &panel, g.skin_m, &ac.gauges.skin_m);
+        let lower = covers::size_cover(&lo, &panel, g.skin_m, &ac.gauges.skin_m);
+        let web_panel = |h: f64, mat| WebPanel {
+            depth_m: h,
+            panel_width_m: WebPanel::panel_width(h, ac.stiffening.web_stiffener_pitch_m),
+            k_web: ac.buckling.k_web,
+            material: mat,
+        };
+        let (fp, rp) = (web_panel(sec.h_front_m, &m.spar), web_panel(sec.h_rear_m, &m.spar));
+        let front = webs::size_web(q_front[s].0, q_front[s].1, &fp, g.web_m, &ac.gauges.web_m);
+        let rear = webs::size_web(q_rear[s].0, q_rear[s].1, &rp, g.web_m, &ac.gauges.web_m);
+        // rib crushing from the largest |M| with the mean equivalent thickness of the covers
+        let (m_abs, m_case) = env.m.abs_max(s);
+        let t_e_mean = 0.5
+            * (covers::equivalent_thickness_m(upper.thickness_m, &panel)
+                + covers::equivalent_thickness_m(lower.thickness_m, &panel));
+        let f = ribs::crushing_load_n(m_abs, ac.stiffening.rib_pitch_m, sec.depth_m, t_e_mean, sec.width_m, m.skin.e_pa);
+        let rib_panel = RibPanel { depth_m: sec.depth_m, box_width_m: sec.width_m, k_rib: ac.buckling.k_rib, material: &m.rib };
+        let rib = ribs::size_rib(f, m_case, &rib_panel, g.rib_m, &ac.gauges.rib_m);
+
+        for (name, r) in [("upper skin", &upper), ("lower skin", &lower), ("front web", &front), ("rear web", &rear), ("rib", &rib)] {
+            if r.gauge_exceeded {
+                warnings.push(format!(
+                    "station y = {:.3} m: the {name} needs {:.3} mm, more than the largest standard gauge; kept unrounded",
+                    st.y_m,
+                    r.required_m * 1e3
+                ));
+            }
+        }
+
+        // as-designed checks
+        let d = &st.design;
+        design.skin_upper.push(d.t_skin_upper_m.map(|t| covers::check_cover(t, &up, &panel, g.skin_m)));
+        design.skin_lower.push(d.t_skin_lower_m.map(|t| covers::check_cover(t, &lo, &panel, g.skin_m)));
+        design.web_front.push(d.t_web_front_m.map(|t| webs::check_web(t, q_front[s].0, q_front[s].1, &fp, g.web_m)));
+        design.web_rear.push(d.t_web_rear_m.map(|t| webs::check_web(t, q_rear[s].0, q_rear[s].1, &rp, g.web_m)));
+        design.rib.push(d.t_rib_m.map(|t| {
+            // the crushing load of the as-designed covers when given, else of the sized ones
+            let te = 0.5
+                * (covers::equivalent_thickness_m(d.t_skin_upper_m.unwrap_or(upper.thickness_m), &panel)
+                    + covers::equivalent_thickness_m(d.t_skin_lower_m.unwrap_or(lower.thickness_m), &panel));
+            let fd = ribs::crushing_load_n(m_abs, ac.stiffening.rib_pitch_m, sec.depth_m, te, sec.width_m, m.skin.e_pa);
+            ribs::check_rib(t, fd, m_case, &rib_panel, g.rib_m)
+        }));
+
+        design_loads.upper.push(up);
+        design_loads.lower.push(lo);
+        design_loads.q_front.push(q_front[s]);
+        design_loads.q_rear.push(q_rear[s]);
+        design_loads.f_crush.push((f, m_case));
+        sized.skin_upper.push(upper);
+        sized.skin_lower.push(lower);
+        sized.web_front.push(front);
+        sized.web_rear.push(rear);
+        sized.rib.push(rib);
+    }
+
+    let thickness: Vec<StationThickness> = (0..n)
+        .map(|s| StationThickness {
+            skin_upper_m: sized.skin_upper[s].thickness_m,
+            skin_lower_m: sized.skin_lower[s].thickness_m,
+            web_front_m: sized.web_front[s].thickness_m,
+            web_rear_m: sized.web_rear[s].thickness_m,
+            rib_m: sized.rib[s].thickness_m,
+        })
+        .collect();
+    let mass = mass::mass_breakdown(ac, &sections, &thickness);
+    let design_thickness: Option<Vec<StationThickness>> = ac
+        .stations
+        .iter()
+        .map(|st| {
+            let d = &st.design;
+            Some(StationThickness {
+                skin_upper_m: d.t_skin_upper_m?,
+                skin_lower_m: d.t_skin_lower_m?,
+                web_front_m: d.t_web_front_m?,
+                web_rear_m: d.t_web_rear_m?,
+                rib_m: d.t_rib_m?,
+            })
+        })
+        .collect();
+    let design_mass = design_thickness.map(|t| mass::mass_breakdown(ac, &sections, &t));
+    Sizing { sections, loads: design_loads, sized, design, mass, design_mass, warnings }
+}

@@ -1,0 +1,107 @@
+//! Structural mass of the sized box: covers (skin and smeared stringers), spar webs and ribs
+//! per unit span at each station, integrated along the span (DESIGN §5).
+
+use serde::Serialize;
+
+use crate::model::{Aircraft, BoxSection};
+
+/// Thicknesses at one station for the mass roll-up [m].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StationThickness {
+    /// Upper skin.
+    pub skin_upper_m: f64,
+    /// Lower skin.
+    pub skin_lower_m: f64,
+    /// Front web.
+    pub web_front_m: f64,
+    /// Rear web.
+    pub web_rear_m: f64,
+    /// Rib web.
+    pub rib_m: f64,
+}
+
+/// Mass per unit span at one station [kg/m].
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct MassPerSpan {
+    /// Upper skin ρ t b.
+    pub upper_skin: f64,
+    /// Lower skin.
+    pub lower_skin: f64,
+    /// Stringers of both covers, 2 ρ_st (A_st/b_st) b.
+    pub stringers: f64,
+    /// Webs ρ (t_f h_f + t_r h_r).
+    pub webs: f64,
+    /// Ribs ρ t_rib b h / s.
+    pub ribs: f64,
+}
+
+impl MassPerSpan {
+    /// Sum [kg/m].
+    pub fn total(&self) -> f64 {
+        self.upper_skin + self.lower_skin + self.stringers + self.webs + self.ribs
+    }
+}
+
+/// Mass of the box of one half wing and of the wing.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct MassBreakdown {
+    /// Per station [kg/m].
+    pub per_span: Vec<MassPerSpan>,
+    /// Upper cover, skin + its stringers, half wing [kg].
+    pub upper_cover_kg: f64,
+    /// Lower cover, skin + its stringers, half wing [kg].
+    pub lower_cover_kg: f64,
+    /// Spar webs, half wing [kg].
+    pub webs_kg: f64,
+    /// Ribs, half wing [kg].
+    pub ribs_kg: f64,
+    /// Half-wing box [kg].
+    pub half_wing_kg: f64,
+    /// Both wings [kg].
+    pub wing_kg: f64,
+    /// The wing structure mass of the input (Stations `mass`), both wings [kg].
+    pub input_wing_mass_kg: f64,
+}
+
+/// Mass per unit span of the box at a station (DESIGN §5: covers ρ t_e b, webs ρ t h,
+/// ribs ρ t_rib b h / s; the stringers with their own density).
+pub fn mass_per_span(ac: &Aircraft, sec: &BoxSection, t: &StationThickness) -> MassPerSpan {
+    let m = &ac.materials;
+    let s = &ac.stiffening;
+    let smeared = s.stringer_area_m2 / s.stringer_pitch_m;
+    MassPerSpan {
+        upper_skin: m.skin.density_kg_m3 * t.skin_upper_m * sec.width_m,
+        lower_skin: m.skin.density_kg_m3 * t.skin_lower_m * sec.width_m,
+        stringers: 2.0 * m.stringer.density_kg_m3 * smeared * sec.width_m,
+        webs: m.spar.density_kg_m3 * (t.web_front_m * sec.h_front_m + t.web_rear_m * sec.h_rear_m),
+        ribs: m.rib.density_kg_m3 * t.rib_m * sec.width_m * sec.depth_m / s.rib_pitch_m,
+    }
+}
+
+/// Trapezoid-rule integral of station values over y [value·m].
+pub fn integrate_trapezoid(y_m: &[f64], values: impl Fn(usize) -> f64) -> f64 {
+    (1..y_m.len()).map(|i| 0.5 * (values(i - 1) + values(i)) * (y_m[i] - y_m[i - 1])).sum()
+}
+
+/// Roll up the mass of the thicknesses `t` (one per station).
+pub fn mass_breakdown(ac: &Aircraft, sections: &[BoxSection], t: &[StationThickness]) -> MassBreakdown {
+    let per_span: Vec<MassPerSpan> = sections.iter().zip(t).map(|(sec, th)| mass_per_span(ac, sec, th)).collect();
+    let y: Vec<f64> = ac.stations.iter().map(|s| s.y_m).collect();
+    let int = |f: &dyn Fn(&MassPerSpan) -> f64| integrate_trapezoid(&y, |i| f(&per_span[i]));
+    let upper_cover_kg = int(&|m| m.upper_skin + 0.5 * m.stringers);
+    let lower_cover_kg = int(&|m| m.lower_skin + 0.5 * m.stringers);
+    let webs_kg = int(&|m| m.webs);
+    let ribs_kg = int(&|m| m.ribs);
+    let half = upper_cover_kg + lower_cover_kg + webs_kg + ribs_kg;
+    let input_half = integrate_trapezoid(&y, |i| ac.stations[i].mass_kg_per_m);
+    MassBreakdown {
+        per_span,
+        upper_cover_kg,
+        lower_cover_kg,
+        webs_kg,
+        ribs_kg,
+        half_wing_kg: half,
+        wing_kg: 2.0 * half,
+        input_wing_mass_kg: 2.0 * input_half,
+    }
+}

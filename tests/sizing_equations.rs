@@ -1,0 +1,121 @@
+//! Sizing formulas against their own defining equations and published examples.
+
+use proptest::prelude::*;
+use wingbox::model::builtin_material;
+use wingbox::sizing::covers::{self, CoverLoads, CoverPanel};
+use wingbox::sizing::ribs::{self, RibPanel};
+use wingbox::sizing::webs::{self, WebPanel};
+use wingbox::sizing::Criterion;
+
+fn al() -> wingbox::model::Material {
+    builtin_material("AL2024-T3").unwrap()
+}
+
+#[test]
+fn plain_skin_buckling_is_baruna_eq_3_4() {
+    // A_st = 0: t = (N b²/(K E))^(1/3) (Baruna eq. 3.4). FINDINGS §3 root: N = 261 924.4578,
+    // b = 0.1524, K = 3.62, E = 7.3e10 -> t = 2.84471122 mm (D1 printed).
+    let mut mat = al();
+    mat.e_pa = 7.3e10;
+    let panel = CoverPanel { stringer_pitch_m: 0.1524, smeared_stringer_m: 0.0, k_skin: 3.62, skin: &mat, safety_factor: 1.5 };
+    let t = covers::skin_for_buckling_m(261_924.4578, &panel);
+    assert!((t * 1e3 - 2.84471122).abs() < 5e-9, "{}", t * 1e3);
+}
+
+#[test]
+fn bredt_batho_megson_cut_out_example() {
+    // Megson §22 (reference WE-4): T = 10e6 N mm on a 200 mm deep, 800 mm wide box:
+    // q = T/2A = 31.25 N/mm. With V = 0 the front web gets +q, the rear −q.
+    let (qf, qr) = webs::web_shear_flows_npm(0.0, 10e3, 0.2, 0.2, 0.2 * 0.8);
+    assert!((qf - 31_250.0).abs() < 1e-9 && (qr + 31_250.0).abs() < 1e-9);
+}
+
+#[test]
+fn shear_splits_in_proportion_to_depth_squared() {
+    // V_f/V_r = h_f²/h_r²; with T = 0, q_f = V h_f/(h_f²+h_r²).
+    let (qf, qr) = webs::web_shear_flows_npm(1000.0, 0.0, 0.6, 0.4, 1.0);
+    assert!((qf - 1000.0 * 0.6 / 0.52).abs() < 1e-9);
+    assert!((qr - 1000.0 * 0.4 / 0.52).abs() < 1e-9);
+    // the web forces add up to V
+    assert!((qf * 0.6 + qr * 0.4 - 1000.0).abs() < 1e-9);
+}
+
+fn check_component(r: &wingbox::sizing::ComponentResult) -> Result<(), TestCaseError> {
+    for c in &r.checks {
+        if let Some(ms) = c.margin {
+            prop_assert!(ms >= -1e-9, "{:?} margin {ms} < 0", c.criterion);
+        }
+    }
+    if r.governing != Criterion::MinimumGauge {
+        let gov = r.checks.iter().find(|c| c.criterion == r.governing).unwrap();
+        let ms = gov.margin.unwrap();
+        prop_assert!(ms.abs() < 1e-9, "governing {:?} margin {ms} is not 0", r.governing);
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn covers_meet_the_governing_equation_and_every_margin(
+        nc in 0.0f64..5e6, nt in 0.0f64..5e6, pitch in 0.05f64..0.3, area_mm2 in 0.0f64..800.0, k in 3.0f64..7.0
+    ) {
+        let mat = al();
+        let panel = CoverPanel { stringer_pitch_m: pitch, smeared_stringer_m: area_mm2 * 1e-6 / pitch, k_skin: k, skin: &mat, safety_factor: 1.5 };
+        let loads = CoverLoads { compression_npm: nc, compression_case: 0, tension_npm: nt, tension_case: 1 };
+        let r = covers::size_cover(&loads, &panel, 0.5e-3, &[]);
+        check_component(&r)?;
+        prop_assert!(r.thickness_m >= 0.5e-3);
+    }
+
+    #[test]
+    fn webs_meet_the_governing_equation_and_every_margin(q in 0.0f64..3e6, h in 0.05f64..1.5, pitch in proptest::option::of(0.05f64..1.0)) {
+        let mat = al();
+        let panel = WebPanel { depth_m: h, panel_width_m: WebPanel::panel_width(h, pitch), k_web: 4.83, material: &mat };
+        let r = webs::size_web(q, 3, &panel, 0.5e-3, &[]);
+        check_component(&r)?;
+    }
+
+    #[test]
+    fn ribs_meet_the_governing_equation_and_every_margin(f in 0.0f64..1e7, h in 0.05f64..1.5, b in 0.1f64..4.0) {
+        let mat = al();
+        let panel = RibPanel { depth_m: h, box_width_m: b, k_rib: 3.62, material: &mat };
+        let r = ribs::size_rib(f, 0, &panel, 0.5e-3, &[]);
+        check_component(&r)?;
+    }
+
+    #[test]
+    fn more_load_never_needs_less_skin(n1 in 0.0f64..5e6, dn in 0.0f64..5e6, area_mm2 in 0.0f64..800.0) {
+        let mat = al();
+        let panel = CoverPanel { stringer_pitch_m: 0.15, smeared_stringer_m: area_mm2 * 1e-6 / 0.15, k_skin: 3.62, skin: &mat, safety_factor: 1.5 };
+        let a = covers::size_cover(&CoverLoads { compression_npm: n1, ..Default::default() }, &panel, 0.5e-3, &[]);
+        let b = covers::size_cover(&CoverLoads { compression_npm: n1 + dn, ..Default::default() }, &panel, 0.5e-3, &[]);
+        prop_assert!(b.thickness_m >= a.thickness_m * (1.0 - 1e-12));
+    }
+}
+
+#[test]
+fn buckling_with_stringers_solves_the_cubic() {
+    // K E t² (t + a)/b² = N at the returned t.
+    let mat = al();
+    let panel = CoverPanel { stringer_pitch_m: 0.1524, smeared_stringer_m: 60.975e-6 / 0.1524, k_skin: 3.62, skin: &mat, safety_factor: 1.5 };
+    for n in [1e3, 1e5, 1e6, 3.6e6] {
+        let t = covers::skin_for_buckling_m(n, &panel);
+        let back = covers::skin_buckling_stress_pa(t, &panel) * covers::equivalent_thickness_m(t, &panel);
+        assert!(((back - n) / n).abs() < 1e-12, "N = {n}: {back}");
+    }
+}
+
+#[test]
+fn gauges_round_up_and_keep_margins_positive() {
+    let mat = al();
+    let panel = WebPanel { depth_m: 0.5, panel_width_m: 0.5, k_web: 4.83, material: &mat };
+    let gauges = [0.5e-3, 0.8e-3, 1.0e-3, 1.27e-3, 1.6e-3, 2.0e-3];
+    let r = webs::size_web(5_000.0, 0, &panel, 0.5e-3, &gauges);
+    // buckling needs (5000·0.5²/(4.83·73.1e9))^(1/3) = 1.52 mm -> the 1.6 mm gauge
+    assert!((r.required_m - 1.5244e-3).abs() < 1e-6, "{}", r.required_m);
+    assert_eq!(r.thickness_m, 1.6e-3);
+    assert!(r.thickness_m >= r.required_m);
+    assert!(r.checks.iter().all(|c| c.margin.is_none_or(|m| m >= 0.0)));
+}
