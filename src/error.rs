@@ -145,6 +145,9 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// The model read correctly but cannot be analysed as given (exit code 1).
+    #[error("{0}")]
+    Model(String),
     /// Writing an output failed (exit code 1).
     #[error("{path}: cannot write output: {message}")]
     Output {

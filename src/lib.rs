@@ -11,8 +11,12 @@
 //! only [`report`] writes them. Formulas live in one place each, with a doc comment naming the
 //! source.
 
+#![recursion_limit = "256"]
+
 pub mod atmosphere;
 pub mod beam;
+pub mod cli;
+pub mod commands;
 pub mod envelope;
 pub mod error;
 pub mod input;

@@ -3,6 +3,7 @@
 
 pub mod aircraft;
 pub mod parameters;
+pub mod schema;
 pub mod sheets;
 pub mod table;
 pub mod units;

@@ -63,6 +63,11 @@ impl SheetSet {
         })
     }
 
+    /// Every sheet as (name, first row, first column, grid), in file order.
+    pub fn raw(&self) -> impl Iterator<Item = (&str, usize, usize, &[Vec<Cell>])> {
+        self.sheets.iter().map(|s| (s.name.as_str(), s.first_row, s.first_col, s.grid.as_slice()))
+    }
+
     /// Build a set from in-memory grids (tests, importers).
     pub fn from_grids(display_name: &str, sheets: Vec<(String, Vec<Vec<Cell>>)>) -> SheetSet {
         SheetSet {

@@ -1,1 +1,4 @@
 //! Sizing methods: `standard` (DESIGN §5) and `baruna_thesis` (legacy parity).
+
+pub mod cases;
+pub mod standard;

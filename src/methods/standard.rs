@@ -1,0 +1,50 @@
+//! Method `standard` (DESIGN §5): loads of every case, envelope, sizing, mass.
+
+use crate::error::Error;
+use crate::loads::{self, SpanLoads};
+use crate::model::{Aircraft, LiftScaling, LoadCase};
+use crate::sizing::{self, Sizing};
+
+/// Everything method `standard` computes for one aircraft.
+#[derive(Debug, Clone)]
+pub struct StandardResult {
+    /// The cases, in output order.
+    pub cases: Vec<LoadCase>,
+    /// Loads of each case and their envelope.
+    pub loads: SpanLoads,
+    /// Thicknesses, margins and mass.
+    pub sizing: Sizing,
+    /// Warnings of this stage.
+    pub warnings: Vec<String>,
+}
+
+/// Run method `standard` on `ac` for `cases`.
+pub fn run(ac: &Aircraft, cases: Vec<LoadCase>) -> Result<StandardResult, Error> {
+    if cases.is_empty() {
+        return Err(Error::Model("no load cases to size the wing with (check `cases` and the LoadCases sheet)".into()));
+    }
+    let loads = loads::compute(ac, &cases);
+    if matches!(ac.lift_scaling, LiftScaling::Trim) {
+        if let Some((mc, b)) = ac.mass_cases.iter().zip(&loads.bases).find(|(_, b)| !(b.lift_shape_integral_m2 > 0.0)) {
+            return Err(Error::Model(format!(
+                "Stations: the section lift cl·c integrates to {:.6} m² over the half wing (mass case {}): it must be positive to trim the lift to n·W",
+                b.lift_shape_integral_m2, mc.name
+            )));
+        }
+    }
+    let mut warnings = Vec::new();
+    for (mc, b) in ac.mass_cases.iter().zip(&loads.bases) {
+        let half_wing_total = b.wing_mass_kg + b.fuel_mass_kg + b.point_mass_kg;
+        if 2.0 * half_wing_total > mc.mass_kg {
+            warnings.push(format!(
+                "mass case {}: the masses on the two wings ({:.0} kg) exceed the aircraft mass ({:.0} kg)",
+                mc.name,
+                2.0 * half_wing_total,
+                mc.mass_kg
+            ));
+        }
+    }
+    let sizing = sizing::size(ac, &loads);
+    warnings.extend(sizing.warnings.iter().cloned());
+    Ok(StandardResult { cases, loads, sizing, warnings })
+}

@@ -1,0 +1,127 @@
+//! The terminal summary of a sizing run: aircraft, cases, root loads, per component the
+//! thickness range, what governs and the smallest margin, and the mass.
+
+use std::fmt::Write;
+
+use crate::methods::standard::StandardResult;
+use crate::model::Aircraft;
+use crate::sizing::ComponentResult;
+
+const COMPONENT_NAMES: [&str; 5] = ["upper skin", "lower skin", "front web", "rear web", "rib"];
+
+/// Governing criteria of a component along the span, as "criterion (case) y0–y1" runs.
+fn governing_runs(ac: &Aircraft, comp: &[ComponentResult], ids: &[&str]) -> String {
+    let mut runs: Vec<(String, f64, f64)> = Vec::new();
+    for (r, st) in comp.iter().zip(&ac.stations) {
+        let label = match r.governing_case {
+            Some(c) => format!("{} ({})", r.governing.name(), ids[c]),
+            None => r.governing.name().to_string(),
+        };
+        match runs.last_mut() {
+            Some(last) if last.0 == label => last.2 = st.y_m,
+            _ => runs.push((label, st.y_m, st.y_m)),
+        }
+    }
+    runs.iter()
+        .map(|(l, a, b)| format!("{l} y {a:.2}–{b:.2} m"))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// The summary text.
+pub fn standard_summary(ac: &Aircraft, r: &StandardResult, input: &str, outputs: &[String]) -> String {
+    let mut s = String::new();
+    let ids: Vec<&str> = r.cases.iter().map(|c| c.id.as_str()).collect();
+    let _ = writeln!(s, "wingbox {} — {} ({}), method standard", env!("CARGO_PKG_VERSION"), ac.name, ac.regulation.name());
+    let _ = writeln!(s, "input: {input}");
+    let masses: Vec<String> = ac.mass_cases.iter().map(|m| format!("{} {:.0} kg", m.name, m.mass_kg)).collect();
+    let _ = writeln!(s, "mass cases: {}", masses.join(", "));
+    let _ = writeln!(
+        s,
+        "load cases: {} ({}), ultimate = limit × {}",
+        r.cases.len(),
+        ac.cases_mode.name(),
+        ac.safety_factor
+    );
+    let env = &r.loads.envelope;
+    let _ = writeln!(s, "\nroot loads at y = {:.3} m (ultimate):", ac.stations[0].y_m);
+    for (name, e, unit, f) in [("V", &env.v, "kN", 1e-3), ("M", &env.m, "kN m", 1e-3), ("T", &env.t, "kN m", 1e-3)] {
+        let _ = writeln!(
+            s,
+            "  {name} max {:>12.1} {unit:<5} ({})   min {:>12.1} {unit:<5} ({})",
+            e.max[0] * f,
+            ids[e.max_case[0]],
+            e.min[0] * f,
+            ids[e.min_case[0]]
+        );
+    }
+    let _ = writeln!(s, "\n{:<11} {:>17} {:>10} {:>10}   {:<30}", "component", "t min–max [mm]", "root [mm]", "tip [mm]", "smallest margin");
+    let sized = &r.sizing.sized;
+    let comps = [&sized.skin_upper, &sized.skin_lower, &sized.web_front, &sized.web_rear, &sized.rib];
+    for (name, comp) in COMPONENT_NAMES.iter().zip(comps) {
+        let t: Vec<f64> = comp.iter().map(|c| c.thickness_m * 1e3).collect();
+        let (lo, hi) = t.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+        // "tip" = the last station that carries load (the tip station itself is unloaded)
+        let tip = t.len().saturating_sub(2);
+        let min = comp
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| c.min_margin().map(|m| (m, i)))
+            .min_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+        let ms = match min {
+            Some(((m, crit, case), i)) => format!(
+                "{m:.3} {} ({}, y {:.2} m)",
+                crit.name(),
+                case.map_or("-", |c| ids[c]),
+                ac.stations[i].y_m
+            ),
+            None => "—".into(),
+        };
+        let _ = writeln!(s, "{:<11} {:>8.3}–{:<8.3} {:>10.3} {:>10.3}   {ms}", name, lo, hi, t[0], t[tip]);
+    }
+    let _ = writeln!(s, "\ngoverning along the span:");
+    for (name, comp) in COMPONENT_NAMES.iter().zip(comps) {
+        let _ = writeln!(s, "  {name}: {}", governing_runs(ac, comp, &ids));
+    }
+    for (name, comp) in COMPONENT_NAMES.iter().zip(r.sizing.design.iter().map(|x| x.1)) {
+        let worst = comp
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| c.as_ref().and_then(|c| crate::sizing::component::min_margin(c)).map(|m| (m, i)))
+            .min_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+        if let Some(((m, crit, case), i)) = worst {
+            let flag = if m < 0.0 { "  NEGATIVE" } else { "" };
+            let _ = writeln!(
+                s,
+                "  as-designed {name}: smallest margin {m:.3} {} ({}, y {:.2} m){flag}",
+                crit.name(),
+                case.map_or("-", |c| ids[c]),
+                ac.stations[i].y_m
+            );
+        }
+    }
+    let m = &r.sizing.mass;
+    let _ = writeln!(
+        s,
+        "\nbox mass, half wing: upper cover {:.1} kg, lower cover {:.1} kg, webs {:.1} kg, ribs {:.1} kg = {:.1} kg",
+        m.upper_cover_kg, m.lower_cover_kg, m.webs_kg, m.ribs_kg, m.half_wing_kg
+    );
+    let _ = writeln!(
+        s,
+        "box mass, both wings: {:.1} kg (input wing mass {:.1} kg{})",
+        m.wing_kg,
+        m.input_wing_mass_kg,
+        r.sizing.design_mass.as_ref().map(|d| format!(", as-designed box {:.1} kg", d.wing_kg)).unwrap_or_default()
+    );
+    let warnings: Vec<&String> = ac.warnings.iter().chain(&r.warnings).collect();
+    if !warnings.is_empty() {
+        let _ = writeln!(s, "\nwarnings:");
+        for w in warnings {
+            let _ = writeln!(s, "  - {w}");
+        }
+    }
+    if !outputs.is_empty() {
+        let _ = writeln!(s, "\nwrote: {}", outputs.join(", "));
+    }
+    s
+}
