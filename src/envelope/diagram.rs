@@ -1,0 +1,364 @@
+//! The V-n diagram of one mass case at one altitude: design speeds, load factors, gust
+//! parameters, the corner points, and the maneuver and gust outlines a plot draws.
+//!
+//! Geometry of the maneuver envelope (14 CFR 25.333(b), reference §1.6; 23.333(b), §1.16):
+//! positive stall curve n = (V/VS1)² up to n_pos, n_pos to VD; negative stall curve
+//! n = −(V/VS,neg)² down to n_neg, n_neg to VC, then linear to the negative factor at VD.
+//! Gust lines (Pratt): n = 1 ± Δn(V) at VB, VC and VD (reference §1.15).
+
+use super::gust::{self, GustSpeed};
+use super::load_factors::{negative_line_n, LoadFactors};
+use super::speeds::{self, CruiseDiveSpeeds};
+use crate::atmosphere::IsaState;
+use crate::model::{Aircraft, Regulation, G0_MPS2};
+use serde::Serialize;
+
+/// A labelled corner of the maneuver envelope (letters of the 25.333(b) figure).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Corner {
+    /// `A` (VA, n_pos), `C` (VC, n_pos), `D` (VD, n_pos), `E` (VD, negative factor at VD),
+    /// `F` (VC, n_neg), `H` (negative stall corner, n_neg).
+    pub label: &'static str,
+    /// Equivalent airspeed [m/s].
+    #[serde(rename = "v")]
+    pub v_eas_mps: f64,
+    /// Limit load factor [-].
+    pub n: f64,
+}
+
+/// One Pratt gust line from (0, 1) to (V, 1 ± Δn).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GustLine {
+    /// The design speed of the line.
+    pub speed: GustSpeed,
+    /// That speed [m/s EAS].
+    pub v_eas_mps: f64,
+    /// Derived gust velocity Ude [m/s EAS].
+    pub ude_eas_mps: f64,
+    /// Load-factor increment Δn [-]; the line ends at 1 + Δn and 1 − Δn.
+    pub delta_n: f64,
+}
+
+/// The V-n diagram of one mass case at one altitude (all speeds EAS, SI).
+///
+/// Serialized with the JSON keys of DESIGN §7 `vn` (`mass_case`, `altitude`, `mass`, `n_pos`,
+/// `n_neg`, `vs1`, `va`, `vb`, `vc`, `vd`, `rho`, `mu`, `kg`, `ude_vb`, `ude_vc`, `ude_vd`,
+/// `dn_vb`, `dn_vc`, `dn_vd`, `warnings`) and a few more (`corners`, …).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct VnDiagram {
+    /// Mass-case name.
+    pub mass_case: String,
+    /// Index into `Aircraft::mass_cases`.
+    pub mass_case_index: usize,
+    /// Geopotential altitude [m].
+    #[serde(rename = "altitude")]
+    pub altitude_m: f64,
+    /// Aircraft mass [kg].
+    #[serde(rename = "mass")]
+    pub mass_kg: f64,
+    /// Weight W = m g0 [N].
+    #[serde(rename = "weight")]
+    pub weight_n: f64,
+    /// Wing loading W/S [Pa].
+    #[serde(rename = "wing_loading")]
+    pub wing_loading_pa: f64,
+    /// Regulation the diagram follows.
+    pub regulation: Regulation,
+    /// Positive limit maneuvering load factor [-].
+    pub n_pos: f64,
+    /// Negative limit maneuvering load factor up to VC [-].
+    pub n_neg: f64,
+    /// Negative load factor at VD (end of the negative branch) [-].
+    #[serde(rename = "n_neg_vd")]
+    pub n_neg_at_vd: f64,
+    /// 1-g stall speed, flaps retracted, VS1 = sqrt(2W/(ρ0 S cl_max)) [m/s EAS].
+    #[serde(rename = "vs1")]
+    pub vs1_eas_mps: f64,
+    /// Negative 1-g stall speed sqrt(2W/(ρ0 S |cl_min|)) [m/s EAS].
+    #[serde(rename = "vs_neg")]
+    pub vs_neg_eas_mps: f64,
+    /// Design maneuvering speed VA [m/s EAS] (given, or VS1 √n_pos, not above VC).
+    #[serde(rename = "va")]
+    pub va_eas_mps: f64,
+    /// Positive stall corner VS1 √n_pos, the 25.335(c)(1) minimum VA [m/s EAS].
+    #[serde(rename = "va_min")]
+    pub va_min_eas_mps: f64,
+    /// Speed of the negative stall corner H: VS,neg √|n_neg|, not above VC [m/s EAS].
+    #[serde(rename = "v_nhaa")]
+    pub v_nhaa_eas_mps: f64,
+    /// Load factor at H [-] (n_neg unless the negative stall curve stays above it up to VC).
+    pub n_nhaa: f64,
+    /// Design speed for maximum gust intensity VB [m/s EAS]: given, or for part25 the
+    /// 25.335(d) minimum; `None` for part23/custom without a given VB.
+    #[serde(rename = "vb")]
+    pub vb_eas_mps: Option<f64>,
+    /// Whether VB was given (only then are gust cases at VB generated, DESIGN §6).
+    pub vb_given: bool,
+    /// The 25.335(d)(1) minimum VB [m/s EAS] (part25 only).
+    #[serde(rename = "vb_min")]
+    pub vb_min_eas_mps: Option<f64>,
+    /// Design cruise speed VC at this altitude [m/s EAS] (Mach-limited above the crossover).
+    #[serde(rename = "vc")]
+    pub vc_eas_mps: f64,
+    /// Design dive speed VD at this altitude [m/s EAS] (Mach-limited above the crossover).
+    #[serde(rename = "vd")]
+    pub vd_eas_mps: f64,
+    /// Whether MC limits VC here.
+    pub vc_mach_limited: bool,
+    /// Whether MD limits VD here.
+    pub vd_mach_limited: bool,
+    /// 25.341(a)(5)(i) reference gust velocity Uref [m/s EAS] (part25 only).
+    #[serde(rename = "uref")]
+    pub uref_eas_mps: Option<f64>,
+    /// ISA density at altitude ρ [kg/m³].
+    #[serde(rename = "rho")]
+    pub rho_kg_m3: f64,
+    /// Density ratio σ [-].
+    pub sigma: f64,
+    /// Airplane mass ratio μ [-].
+    pub mu: f64,
+    /// Gust alleviation factor Kg [-].
+    pub kg: f64,
+    /// Ude at VB [m/s EAS].
+    #[serde(rename = "ude_vb")]
+    pub ude_vb_eas_mps: Option<f64>,
+    /// Ude at VC [m/s EAS].
+    #[serde(rename = "ude_vc")]
+    pub ude_vc_eas_mps: f64,
+    /// Ude at VD [m/s EAS].
+    #[serde(rename = "ude_vd")]
+    pub ude_vd_eas_mps: f64,
+    /// Gust Δn at VB [-].
+    pub dn_vb: Option<f64>,
+    /// Gust Δn at VC [-].
+    pub dn_vc: f64,
+    /// Gust Δn at VD [-].
+    pub dn_vd: f64,
+    /// Corners A, C, D, E, F, H.
+    pub corners: Vec<Corner>,
+    /// Failed checks and choices made for this diagram.
+    pub warnings: Vec<String>,
+}
+
+/// What every diagram of one aircraft shares.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct AircraftLevel {
+    pub load_factors: LoadFactors,
+    pub speeds: CruiseDiveSpeeds,
+    /// |cl_min| used for the negative stall curve.
+    pub cl_min_abs: f64,
+}
+
+impl VnDiagram {
+    /// Build the diagram of mass case `mass_case_index` at the ISA state `isa`.
+    pub(super) fn new(ac: &Aircraft, shared: &AircraftLevel, mass_case_index: usize, isa: &IsaState) -> VnDiagram {
+        let mut warnings = Vec::new();
+        let mass = &ac.mass_cases[mass_case_index];
+        let lf = shared.load_factors;
+        let weight_n = mass.mass_kg * G0_MPS2;
+        let wing_loading_pa = weight_n / ac.s_ref_m2;
+        let h = isa.altitude_m;
+
+        let (vc, vc_mach_limited) = speeds::mach_limited_eas_mps(shared.speeds.vc_eas_mps, shared.speeds.mc, isa);
+        let (vd, vd_mach_limited) = speeds::mach_limited_eas_mps(shared.speeds.vd_eas_mps, shared.speeds.md, isa);
+
+        let vs1 = speeds::stall_speed_eas_mps(weight_n, ac.s_ref_m2, ac.cl_max);
+        let vs_neg = speeds::stall_speed_eas_mps(weight_n, ac.s_ref_m2, shared.cl_min_abs);
+        let va_min = speeds::stall_corner_eas_mps(vs1, lf.n_pos);
+
+        // VA: 25.335(c) — at least VS1 √n, need not exceed VC.
+        let va = match ac.speeds.va_mps {
+            Some(va) => {
+                if va < va_min * (1.0 - 1e-9) {
+                    warnings.push(format!(
+                        "VA = {va:.2} m/s EAS is below VS1·√n_pos = {vs1:.2}·√{:.3} = {va_min:.2} m/s EAS \
+                         (14 CFR 25.335(c)(1)): the point (VA, n_pos) is beyond the stall curve",
+                        lf.n_pos
+                    ));
+                }
+                if va > vc {
+                    warnings.push(format!("VA = {va:.2} m/s EAS is above VC = {vc:.2} m/s EAS: VA = VC used"));
+                    vc
+                } else {
+                    va
+                }
+            }
+            None => va_min.min(vc),
+        };
+
+        // Gust parameters (Pratt): μ, Kg at the density of this altitude.
+        let mu = gust::mass_ratio(wing_loading_pa, isa.density_kg_m3, ac.mac_m, ac.cl_alpha_per_rad);
+        let kg = gust::alleviation_factor(mu);
+        let dn = |ude: f64, v: f64| gust::delta_n(kg, ude, v, ac.cl_alpha_per_rad, wing_loading_pa);
+        if gust::above_ude_table(h) {
+            warnings.push(format!(
+                "altitude {h:.0} m is above 50 000 ft: Pratt gust velocities held at their 50 000 ft values"
+            ));
+        }
+
+        // VB: given, or for part25 the 25.335(d)(1) minimum with Uref at this altitude.
+        let part25 = ac.regulation == Regulation::Part25;
+        let uref = if part25 { Some(gust::uref_eas_mps(h)) } else { None };
+        let vb_min = uref.map(|u| speeds::vb_minimum_eas_mps(vs1, dn(u, vc)));
+        let vb_raw = ac.speeds.vb_mps.or(vb_min);
+        if let (Some(vb), Some(min)) = (ac.speeds.vb_mps, vb_min) {
+            if vb < min * (1.0 - 1e-9) {
+                warnings.push(format!(
+                    "VB = {vb:.2} m/s EAS is below the 14 CFR 25.335(d)(1) minimum {min:.2} m/s EAS"
+                ));
+            }
+        }
+        let vb = vb_raw.map(|vb| {
+            if vb > vc {
+                // 25.335(d)(2): where VC is Mach-limited VB need not exceed VC — no warning then.
+                if ac.speeds.vb_mps.is_some() || !vc_mach_limited {
+                    warnings.push(format!(
+                    "VB = {vb:.2} m/s EAS ({}) is above VC = {vc:.2} m/s EAS: VB = VC used",
+                        if ac.speeds.vb_mps.is_some() { "given" } else { "25.335(d)(1) minimum" }
+                    ));
+                }
+                vc
+            } else {
+                vb
+            }
+        });
+        // 25.335(a)(2): VC ≥ VB + 1.32 Uref, except where VC is Mach-limited ((d)(2)).
+        if let (Some(vb), Some(u)) = (vb, uref) {
+            let margin = speeds::vc_margin_over_vb_eas_mps(u);
+            if !vc_mach_limited && vc < vb + margin - 1e-9 {
+                warnings.push(format!(
+                    "VC = {vc:.2} m/s EAS is below VB + 1.32 Uref = {vb:.2} + 1.32·{u:.3} = {:.2} m/s EAS \
+                     (14 CFR 25.335(a)(2); Uref in consistent units, 1.32·56 ft/s = 43.8 kt at sea level)",
+                    vb + margin
+                ));
+            }
+        }
+
+        let ude_vb = vb.map(|_| gust::ude_eas_mps(GustSpeed::Vb, h));
+        let ude_vc = gust::ude_eas_mps(GustSpeed::Vc, h);
+        let ude_vd = gust::ude_eas_mps(GustSpeed::Vd, h);
+        let dn_vb = match (vb, ude_vb) {
+            (Some(v), Some(u)) => Some(dn(u, v)),
+            _ => None,
+        };
+
+        let v_h_stall = speeds::stall_corner_eas_mps(vs_neg, lf.n_neg.abs());
+        let mut d = VnDiagram {
+            mass_case: mass.name.clone(),
+            mass_case_index,
+            altitude_m: h,
+            mass_kg: mass.mass_kg,
+            weight_n,
+            wing_loading_pa,
+            regulation: ac.regulation,
+            n_pos: lf.n_pos,
+            n_neg: lf.n_neg,
+            n_neg_at_vd: lf.n_neg_at_vd,
+            vs1_eas_mps: vs1,
+            vs_neg_eas_mps: vs_neg,
+            va_eas_mps: va,
+            va_min_eas_mps: va_min,
+            v_nhaa_eas_mps: v_h_stall.min(vc),
+            n_nhaa: lf.n_neg,
+            vb_eas_mps: vb,
+            vb_given: ac.speeds.vb_mps.is_some(),
+            vb_min_eas_mps: vb_min,
+            vc_eas_mps: vc,
+            vd_eas_mps: vd,
+            vc_mach_limited,
+            vd_mach_limited,
+            uref_eas_mps: uref,
+            rho_kg_m3: isa.density_kg_m3,
+            sigma: isa.sigma,
+            mu,
+            kg,
+            ude_vb_eas_mps: ude_vb,
+            ude_vc_eas_mps: ude_vc,
+            ude_vd_eas_mps: ude_vd,
+            dn_vb,
+            dn_vc: dn(ude_vc, vc),
+            dn_vd: dn(ude_vd, vd),
+            corners: Vec::new(),
+            warnings,
+        };
+        d.n_nhaa = d.n_min_at(d.v_nhaa_eas_mps);
+        d.corners = vec![
+            Corner { label: "A", v_eas_mps: va, n: lf.n_pos },
+            Corner { label: "C", v_eas_mps: vc, n: lf.n_pos },
+            Corner { label: "D", v_eas_mps: vd, n: lf.n_pos },
+            Corner { label: "E", v_eas_mps: vd, n: d.n_min_at(vd) },
+            Corner { label: "F", v_eas_mps: vc, n: d.n_min_at(vc) },
+            Corner { label: "H", v_eas_mps: d.v_nhaa_eas_mps, n: d.n_nhaa },
+        ];
+        d
+    }
+
+    /// Upper boundary of the maneuver envelope at `v_eas_mps`: min((V/VS1)², n_pos) [-].
+    pub fn n_max_at(&self, v_eas_mps: f64) -> f64 {
+        let r = v_eas_mps / self.vs1_eas_mps;
+        (r * r).min(self.n_pos)
+    }
+
+    /// Lower boundary of the maneuver envelope at `v_eas_mps`: the higher of the negative
+    /// stall curve −(V/VS,neg)² and the negative load-factor line (n_neg to VC, linear to the
+    /// VD value) [-].
+    pub fn n_min_at(&self, v_eas_mps: f64) -> f64 {
+        let r = v_eas_mps / self.vs_neg_eas_mps;
+        let lf = LoadFactors { n_pos: self.n_pos, n_neg: self.n_neg, n_neg_at_vd: self.n_neg_at_vd };
+        (-(r * r)).max(negative_line_n(&lf, self.vc_eas_mps, self.vd_eas_mps, v_eas_mps))
+    }
+
+    /// The corner called `label` (`A`, `C`, `D`, `E`, `F`, `H`).
+    pub fn corner(&self, label: &str) -> Option<&Corner> {
+        self.corners.iter().find(|c| c.label == label)
+    }
+
+    /// The Pratt gust lines: VB (when VB exists), VC and VD.
+    pub fn gust_lines(&self) -> Vec<GustLine> {
+        let mut lines = Vec::with_capacity(3);
+        if let (Some(v), Some(u), Some(dn)) = (self.vb_eas_mps, self.ude_vb_eas_mps, self.dn_vb) {
+            lines.push(GustLine { speed: GustSpeed::Vb, v_eas_mps: v, ude_eas_mps: u, delta_n: dn });
+        }
+        lines.push(GustLine {
+            speed: GustSpeed::Vc,
+            v_eas_mps: self.vc_eas_mps,
+            ude_eas_mps: self.ude_vc_eas_mps,
+            delta_n: self.dn_vc,
+        });
+        lines.push(GustLine {
+            speed: GustSpeed::Vd,
+            v_eas_mps: self.vd_eas_mps,
+            ude_eas_mps: self.ude_vd_eas_mps,
+            delta_n: self.dn_vd,
+        });
+        lines
+    }
+
+    /// Closed outline (V [m/s EAS], n) of the maneuver envelope, clockwise from the origin:
+    /// positive stall curve, n_pos line, VD, negative branch, negative stall curve.
+    pub fn maneuver_outline(&self) -> Vec<(f64, f64)> {
+        const SAMPLES: usize = 120;
+        let vd = self.vd_eas_mps;
+        let mut v: Vec<f64> = (0..=SAMPLES).map(|i| vd * i as f64 / SAMPLES as f64).collect();
+        let breaks = [self.va_min_eas_mps, self.v_nhaa_eas_mps, self.vc_eas_mps,
+            speeds::stall_corner_eas_mps(self.vs_neg_eas_mps, self.n_neg.abs())];
+        v.extend(breaks.iter().copied().filter(|b| *b > 0.0 && *b < vd));
+        v.sort_by(f64::total_cmp);
+        v.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+        let mut outline: Vec<(f64, f64)> = v.iter().map(|&x| (x, self.n_max_at(x))).collect();
+        outline.extend(v.iter().rev().map(|&x| (x, self.n_min_at(x))));
+        outline.push((0.0, 0.0));
+        outline
+    }
+
+    /// Closed outline (V [m/s EAS], n) joining the ends of the gust lines:
+    /// (0, 1), the 1 + Δn ends at VB, VC, VD, then the 1 − Δn ends back to (0, 1).
+    pub fn gust_outline(&self) -> Vec<(f64, f64)> {
+        let lines = self.gust_lines();
+        let mut outline = vec![(0.0, 1.0)];
+        outline.extend(lines.iter().map(|g| (g.v_eas_mps, 1.0 + g.delta_n)));
+        outline.extend(lines.iter().rev().map(|g| (g.v_eas_mps, 1.0 - g.delta_n)));
+        outline.push((0.0, 1.0));
+        outline
+    }
+}

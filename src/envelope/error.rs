@@ -1,0 +1,61 @@
+//! Why no flight envelope can be built for an aircraft (everything milder is a warning).
+
+/// An aircraft for which no V-n diagram exists: a required input is missing or unphysical.
+///
+/// Everything the engineer may legitimately choose (a VA below VS1·√n, a VD below the code
+/// minimum, a missing `n_pos` for a UAV) is a warning in [`super::Envelope::warnings`]
+/// instead; these errors are inputs the formulas cannot run with.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EnvelopeError {
+    /// VC is required for `part25` and `custom` (Part 23 derives the 23.335(a) minimum).
+    #[error(
+        "design cruise speed vc is not given: regulation {regulation} needs it \
+         (DESIGN §4; only part23 derives the 23.335(a) minimum)"
+    )]
+    MissingVc {
+        /// Regulation name.
+        regulation: &'static str,
+    },
+    /// A quantity that must be a positive finite number is not.
+    #[error("{quantity} must be a positive number, found {value}")]
+    NotPositive {
+        /// Parameter name as in the Aircraft sheet.
+        quantity: String,
+        /// The value found.
+        value: f64,
+    },
+    /// VD not above VC: the negative branch from VC to VD and the gust lines need VD > VC.
+    #[error("vd = {vd_eas_mps} m/s EAS must be above vc = {vc_eas_mps} m/s EAS (14 CFR 25.335(b))")]
+    VdNotAboveVc {
+        /// VC [m/s EAS].
+        vc_eas_mps: f64,
+        /// VD [m/s EAS].
+        vd_eas_mps: f64,
+    },
+    /// MD not above MC.
+    #[error("md = {md} must be above mc = {mc} (14 CFR 25.335(b))")]
+    MdNotAboveMc {
+        /// MC [-].
+        mc: f64,
+        /// MD [-].
+        md: f64,
+    },
+    /// A positive limit load factor of 1 or less.
+    #[error("n_pos = {n_pos} must be above 1 (a limit maneuver load factor)")]
+    NPosNotAboveOne {
+        /// The value given.
+        n_pos: f64,
+    },
+    /// A negative limit load factor above zero.
+    #[error("n_neg = {n_neg} must be zero or negative (e.g. -1.0; 14 CFR 25.337(c))")]
+    NNegPositive {
+        /// The value given.
+        n_neg: f64,
+    },
+    /// No mass case.
+    #[error("the aircraft has no mass case")]
+    NoMassCases,
+    /// No altitude inside the standard atmosphere.
+    #[error("no altitude of the load-case matrix lies in the standard atmosphere (-5 000 m to 20 000 m)")]
+    NoAltitudes,
+}

@@ -1,0 +1,81 @@
+//! The generated load-case matrix: the corners of every V-n diagram and its gust points as
+//! [`LoadCase`]s, with stable ids and a deterministic order (DESIGN §6).
+//!
+//! Per diagram (mass cases in input order, then altitudes in input order), in this order:
+//!
+//! | id tag | point | n | kind |
+//! |---|---|---|---|
+//! | `PHAA` | corner A | n_pos at VA | `Phaa` |
+//! | `PLAA` | corner D | n_pos at VD | `Plaa` |
+//! | `NHAA` | corner H | n_neg at the negative stall corner | `Nhaa` |
+//! | `NLAA` | corner F | n_neg at VC | `Nlaa` |
+//! | `NLAA-VD` | corner E | negative factor at VD (0 part25/normal/custom, −1 utility/acrobatic) | `Nlaa` |
+//! | `GUST+VB`, `GUST-VB` | only when VB is given | 1 ± Δn at VB | `GustPositive`/`GustNegative` |
+//! | `GUST+VC`, `GUST-VC` | | 1 ± Δn at VC | |
+//! | `GUST+VD`, `GUST-VD` | | 1 ± Δn at VD | |
+//!
+//! Ids are `<tag>-<mass case>-<altitude rounded to whole metres>m`, e.g. `PHAA-MTOW-0m`,
+//! `PLAA-MZFW-6000m`, `GUST+VC-MTOW-0m`.
+//!
+//! `NLAA-VD` is kept even at n = 0: with no lift and no inertia it carries only the section
+//! pitching moment at the highest dynamic pressure, which can be the most nose-down torsion
+//! of the matrix (PLAA adds the lift's torque about the reference axis to it).
+
+use super::diagram::VnDiagram;
+use crate::model::{Aircraft, CaseKind, LoadCase};
+
+/// The altitude part of a case id: whole metres and `m`, e.g. `6000m` (−0 printed as `0m`).
+pub fn altitude_tag(altitude_m: f64) -> String {
+    let metres = altitude_m.round() as i64;
+    format!("{metres}m")
+}
+
+/// The id `<tag>-<mass case>-<altitude>m` of a generated case.
+pub fn case_id(tag: &str, mass_case: &str, altitude_m: f64) -> String {
+    format!("{tag}-{mass_case}-{}", altitude_tag(altitude_m))
+}
+
+/// The generated load cases of every diagram, in the order of the module table. `ac` is the
+/// aircraft the diagrams were built for; ids use its mass-case names.
+///
+/// ```
+/// let ac = wingbox::model::example::rectangular_wing(3);
+/// let env = wingbox::envelope::build(&ac).unwrap();
+/// let cases = wingbox::envelope::generated_cases(&ac, &env.diagrams);
+/// assert_eq!(cases[0].id, "PHAA-MTOW-0m");
+/// assert_eq!(cases, env.cases);
+/// ```
+pub fn generated_cases(ac: &Aircraft, diagrams: &[VnDiagram]) -> Vec<LoadCase> {
+    let mut cases = Vec::with_capacity(diagrams.len() * 11);
+    for d in diagrams {
+        let name = ac
+            .mass_cases
+            .get(d.mass_case_index)
+            .map(|m| m.name.as_str())
+            .unwrap_or(d.mass_case.as_str());
+        let mut push = |tag: &str, v_eas_mps: f64, n_limit: f64, kind: CaseKind| {
+            cases.push(LoadCase {
+                id: case_id(tag, name, d.altitude_m),
+                mass_case: d.mass_case_index,
+                n_limit,
+                v_eas_mps,
+                altitude_m: d.altitude_m,
+                kind,
+            });
+        };
+        push("PHAA", d.va_eas_mps, d.n_pos, CaseKind::Phaa);
+        push("PLAA", d.vd_eas_mps, d.n_pos, CaseKind::Plaa);
+        push("NHAA", d.v_nhaa_eas_mps, d.n_nhaa, CaseKind::Nhaa);
+        push("NLAA", d.vc_eas_mps, d.n_min_at(d.vc_eas_mps), CaseKind::Nlaa);
+        push("NLAA-VD", d.vd_eas_mps, d.n_min_at(d.vd_eas_mps), CaseKind::Nlaa);
+        for g in d.gust_lines() {
+            if g.speed == super::gust::GustSpeed::Vb && !d.vb_given {
+                continue;
+            }
+            let s = g.speed.name();
+            push(&format!("GUST+{s}"), g.v_eas_mps, 1.0 + g.delta_n, CaseKind::GustPositive);
+            push(&format!("GUST-{s}"), g.v_eas_mps, 1.0 - g.delta_n, CaseKind::GustNegative);
+        }
+    }
+    cases
+}
