@@ -337,7 +337,7 @@ impl VnDiagram {
     /// Closed outline (V [m/s EAS], n) of the maneuver envelope, clockwise from the origin:
     /// positive stall curve, n_pos line, VD, negative branch, negative stall curve.
     pub fn maneuver_outline(&self) -> Vec<(f64, f64)> {
-        const SAMPLES: usize = 120;
+        const SAMPLES: usize = 300;
         let vd = self.vd_eas_mps;
         let mut v: Vec<f64> = (0..=SAMPLES).map(|i| vd * i as f64 / SAMPLES as f64).collect();
         let breaks = [self.va_min_eas_mps, self.v_nhaa_eas_mps, self.vc_eas_mps,
