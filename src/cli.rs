@@ -67,6 +67,21 @@ pub enum Command {
         /// Aircraft workbook or CSV folder.
         input: PathBuf,
     },
+    /// Print the design speeds and load factors and write the V-n diagrams as SVG.
+    Vn {
+        /// Aircraft workbook or CSV folder.
+        input: PathBuf,
+        /// SVG file (default outputs/<stem>-vn.svg).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+    },
+    /// Write a folder of CSV sheets (Aircraft.csv, Stations.csv, …) as one input workbook.
+    Convert {
+        /// Folder of CSV files named after the sheets.
+        input: PathBuf,
+        /// Workbook to write.
+        output: PathBuf,
+    },
     /// Write the input template workbook.
     Init {
         /// Where to write it (e.g. my-aircraft.xlsx).

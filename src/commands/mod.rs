@@ -1,11 +1,27 @@
 //! One module per verb: read the input, run the stages, write the outputs, return the exit code.
 
+pub mod convert;
 pub mod init;
 pub mod size;
 pub mod validate;
+pub mod vn;
 
 use crate::cli::{Cli, Command};
-use crate::error::Result;
+use crate::envelope::{self, Envelope};
+use crate::error::{Error, Result};
+use crate::methods::cases::select_cases;
+use crate::model::{Aircraft, CasesMode, LoadCase};
+
+/// The flight envelope (unless only explicit cases are asked for) and the cases that size the
+/// wing, per the aircraft's `cases` mode.
+pub fn load_cases(ac: &Aircraft) -> Result<(Option<Envelope>, Vec<LoadCase>)> {
+    let env = match ac.cases_mode {
+        CasesMode::Explicit => None,
+        _ => Some(envelope::build(ac).map_err(|e| Error::Model(format!("flight envelope: {e}")))?),
+    };
+    let generated = env.as_ref().map(|e| e.cases.clone()).unwrap_or_default();
+    Ok((env, select_cases(ac, ac.cases_mode, generated)))
+}
 
 /// Run a parsed command line; returns the process exit code for a successful run
 /// (0, or 2 when `--check-design` finds a negative margin).
@@ -23,5 +39,7 @@ pub fn run(cli: Cli) -> Result<i32> {
         }),
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),
+        Command::Convert { input, output } => convert::run(&input, &output),
+        Command::Vn { input, output } => vn::run(&input, output.as_deref()),
     }
 }

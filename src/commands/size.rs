@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use crate::cli::{CasesArg, MethodArg};
 use crate::error::{Error, Result};
-use crate::methods::{cases, standard};
+use crate::methods::standard;
 use crate::model::{CasesMode, MethodKind};
 use crate::report;
 
@@ -57,13 +57,13 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
     if !opts.quirks.is_empty() {
         return Err(Error::Usage("--quirk applies to method baruna-thesis only".into()));
     }
-    if ac.cases_mode != CasesMode::Explicit {
-        return Err(Error::Usage(
-            "generated load cases are not available in this build yet: use `cases = explicit` or --cases explicit".into(),
-        ));
+    let (envelope, selected) = super::load_cases(&ac)?;
+    let mut result = standard::run(&ac, selected)?;
+    if let Some(env) = &envelope {
+        let mut w = env.warnings.clone();
+        w.append(&mut result.warnings);
+        result.warnings = w;
     }
-    let selected = cases::select_cases(&ac, ac.cases_mode, Vec::new());
-    let result = standard::run(&ac, selected)?;
     let input_name = opts.input.display().to_string();
     let out = opts.output.clone().unwrap_or_else(|| default_output(&opts.input));
     let book = report::workbook::standard_workbook(&ac, &result, &input_name)
@@ -72,7 +72,10 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
     report::files::write_atomic(&out, &book, &[&opts.input])?;
     written.push(out.display().to_string());
     if let Some(j) = &opts.json {
-        let doc = report::json::standard_document(&ac, &result, Vec::new());
+        let vn = envelope.as_ref().map(|e| serde_json::to_value(&e.diagrams)).transpose()
+            .map_err(|e| Error::Output { path: j.display().to_string(), message: e.to_string() })?
+            .unwrap_or(serde_json::Value::Array(vec![]));
+        let doc = report::json::standard_document(&ac, &result, vec![("vn".into(), vn)]);
         let text = serde_json::to_string_pretty(&doc).map_err(|e| Error::Output { path: j.display().to_string(), message: e.to_string() })?;
         report::files::write_atomic(j, text.as_bytes(), &[&opts.input])?;
         written.push(j.display().to_string());

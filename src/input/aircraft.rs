@@ -403,6 +403,7 @@ fn read_stations(
         }
     };
     let mut out: Vec<Station> = Vec::with_capacity(t.rows.len());
+    let mut too_deep: Vec<(f64, f64, f64)> = Vec::new();
     for row in &t.rows {
         let y_raw = t.required_number(row, ycol, if y_is_eta { D::Dimensionless } else { D::Length })?;
         let y_m = if y_is_eta { y_raw * 0.5 * span_m } else { y_raw };
@@ -433,6 +434,14 @@ fn read_stations(
                 )
             }
         };
+        if let (Some(_), Some(c)) = (hf, tc) {
+            if let Some(r) = t.number(row, c, D::Dimensionless)? {
+                let max_thickness = r * chord_m;
+                if h_front_m > max_thickness * (1.0 + 1e-9) || h_rear_m > max_thickness * (1.0 + 1e-9) {
+                    too_deep.push((y_m, h_front_m.max(h_rear_m), max_thickness));
+                }
+            }
+        }
         let mass_kg_per_m = num(row, mass, D::MassPerLength, 0.0)?;
         if let Some(c) = mass {
             check(t, row, c, mass_kg_per_m >= 0.0, || format!("expected a mass per span ≥ 0, found {mass_kg_per_m}"))?;
@@ -470,6 +479,15 @@ fn read_stations(
             design,
             source_row: row.sheet_row,
         });
+    }
+    if let Some(&(y, h, tmax)) = too_deep.first() {
+        warnings.push(format!(
+            "{}: {}: at {} station(s) a spar is deeper than the section's maximum thickness t_c·c \
+             (first at y = {y:.3} m: {h:.4} m > {tmax:.4} m): the spar depths cannot fit inside the airfoil",
+            t.file,
+            t.sheet,
+            too_deep.len()
+        ));
     }
     Ok(out)
 }

@@ -3,6 +3,9 @@
 
 use crate::loads::case::CaseLoads;
 
+/// Relative difference below which two cases tie for an extreme (the first keeps it).
+pub const TIE_RELATIVE: f64 = 1e-9;
+
 /// Maximum and minimum of one quantity at each station, with the index of the case.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Extremes {
@@ -20,17 +23,23 @@ impl Extremes {
     fn new(n: usize) -> Extremes {
         Extremes { max: vec![f64::NEG_INFINITY; n], max_case: vec![0; n], min: vec![f64::INFINITY; n], min_case: vec![0; n] }
     }
+    /// Add one case. The extreme values are exact; the case of an extreme changes only when a
+    /// later case exceeds it by more than [`TIE_RELATIVE`], so that cases equal to rounding
+    /// (e.g. PHAA and PLAA at the same n on an unswept box) keep the first one named.
     #[inline]
     fn update(&mut self, case: usize, values: &[f64]) {
         for (s, &v) in values.iter().enumerate() {
-            // strict comparisons: the first case reaching an extreme keeps it (stable)
             if v > self.max[s] {
+                if !(v - self.max[s] <= TIE_RELATIVE * v.abs()) {
+                    self.max_case[s] = case;
+                }
                 self.max[s] = v;
-                self.max_case[s] = case;
             }
             if v < self.min[s] {
+                if !(self.min[s] - v <= TIE_RELATIVE * v.abs()) {
+                    self.min_case[s] = case;
+                }
                 self.min[s] = v;
-                self.min_case[s] = case;
             }
         }
     }

@@ -16,6 +16,7 @@ pub use mass::MassBreakdown;
 
 use serde::Serialize;
 
+use crate::loads::envelope::TIE_RELATIVE;
 use crate::loads::SpanLoads;
 use crate::model::{Aircraft, BoxSection};
 use covers::{CoverLoads, CoverPanel};
@@ -128,11 +129,11 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
     for (ci, cl) in loads.cases.iter().enumerate() {
         for (s, sec) in sections.iter().enumerate() {
             let (qf, qr) = webs::web_shear_flows_npm(cl.v_n[s], cl.t_nm[s], sec.h_front_m, sec.h_rear_m, sec.enclosed_area_m2);
-            if qf.abs() > q_front[s].0 {
-                q_front[s] = (qf.abs(), ci);
-            }
-            if qr.abs() > q_rear[s].0 {
-                q_rear[s] = (qr.abs(), ci);
+            for (q, best) in [(qf.abs(), &mut q_front[s]), (qr.abs(), &mut q_rear[s])] {
+                if q > best.0 {
+                    let case = if q - best.0 <= TIE_RELATIVE * q { best.1 } else { ci };
+                    *best = (q, case);
+                }
             }
         }
     }

@@ -1,0 +1,61 @@
+//! `wingbox vn INPUT [-o vn.svg]`: the table of speeds and load factors, and the V-n diagrams.
+
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+use crate::envelope::{self, VnDiagram};
+use crate::error::{Error, Result};
+use crate::report;
+
+/// The speed and load-factor table, one row per mass case and altitude.
+pub fn vn_table(diagrams: &[VnDiagram]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{:<10} {:>8} {:>10} {:>6} {:>6} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>6} {:>6}",
+        "mass case", "alt [m]", "mass [kg]", "n_pos", "n_neg", "VS1", "VA", "VB", "VC", "VD", "rho", "mu", "Kg", "dn_VC", "dn_VD"
+    );
+    for d in diagrams {
+        let _ = writeln!(
+            s,
+            "{:<10} {:>8.0} {:>10.0} {:>6.3} {:>6.3} {:>7.2} {:>7.2} {:>7} {:>7.2} {:>7.2} {:>7.4} {:>6.1} {:>6.4} {:>6.4} {:>6.4}",
+            d.mass_case,
+            d.altitude_m,
+            d.mass_kg,
+            d.n_pos,
+            d.n_neg,
+            d.vs1_eas_mps,
+            d.va_eas_mps,
+            d.vb_eas_mps.map_or("-".to_string(), |v| format!("{v:.2}")),
+            d.vc_eas_mps,
+            d.vd_eas_mps,
+            d.rho_kg_m3,
+            d.mu,
+            d.kg,
+            d.dn_vc,
+            d.dn_vd
+        );
+    }
+    let _ = writeln!(s, "(speeds in m/s EAS; rho in kg/m3 at altitude)");
+    s
+}
+
+/// Run `wingbox vn`.
+pub fn run(input: &Path, output: Option<&Path>) -> Result<i32> {
+    let bundle = crate::input::read_input(input)?;
+    let ac = &bundle.aircraft;
+    let env = envelope::build(ac).map_err(|e| Error::Model(format!("flight envelope: {e}")))?;
+    print!("{}", vn_table(&env.diagrams));
+    for w in &env.warnings {
+        println!("warning: {w}");
+    }
+    let out: PathBuf = output
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("outputs").join(format!("{}-vn.svg", crate::input::aircraft::file_stem(input))));
+    let columns = ac.altitudes_m.len().clamp(1, 3);
+    let svg = report::vn_svg::vn_svg_grid(&env.diagrams, columns)
+        .map_err(|e| Error::Output { path: out.display().to_string(), message: e.to_string() })?;
+    report::files::write_atomic(&out, svg.as_bytes(), &[input])?;
+    println!("wrote {}", out.display());
+    Ok(0)
+}
