@@ -1,1 +1,3 @@
 //! Sizing methods: `standard` (DESIGN §5) and `baruna_thesis` (legacy parity).
+
+pub mod baruna_thesis;
