@@ -74,7 +74,12 @@ pub fn elliptic_dl_n_per_m(dl_root_n_per_m: f64, eta: f64, dl_span_m: f64) -> f6
 
 /// D1 "Compressive Load" N [N/m]: thesis eq 3.2 N = M/(c_wb·h_s). The sheet's `=M/c*h` evaluates
 /// left to right as M·h/c_wb (`n_precedence`=bug, FINDINGS §5 #5).
-pub fn compressive_load_n_per_m(moment_nm: f64, box_chord_m: f64, h_avg_m: f64, precedence_bug: bool) -> f64 {
+pub fn compressive_load_n_per_m(
+    moment_nm: f64,
+    box_chord_m: f64,
+    h_avg_m: f64,
+    precedence_bug: bool,
+) -> f64 {
     if precedence_bug {
         moment_nm / box_chord_m * h_avg_m
     } else {
@@ -128,7 +133,13 @@ pub fn web_shear_flow_n_per_m(shear_n: f64, h_spar_m: f64, sign: f64, q_torsion:
 /// D2 "t_f"/"t_r", eq 3.9: t = (|q|·h^p/(K_s·E))^(1/3) [m], p = 1 in the thesis
 /// (`web_exponent`=h), p = 2 from τ_cr = K_s E (t/h)² (off; FINDINGS §5 #9). The sheet takes
 /// |q_r| (q_r < 0 at the tip) and q_f > 0 throughout.
-pub fn web_thickness_m(q_n_per_m: f64, h_spar_m: f64, exponent: i32, k_spar: f64, e_pa: f64) -> f64 {
+pub fn web_thickness_m(
+    q_n_per_m: f64,
+    h_spar_m: f64,
+    exponent: i32,
+    k_spar: f64,
+    e_pa: f64,
+) -> f64 {
     (q_n_per_m.abs() * h_spar_m.powi(exponent) / (k_spar * e_pa)).cbrt()
 }
 
@@ -153,7 +164,15 @@ pub fn isp_box_m4(box_chord_m: f64, t_e_m: f64, h_avg_m: f64) -> f64 {
 
 /// D3 "Crush Load", eq 3.12 (Niu): F = M²·s·h·t_e·c_wb/(2·E·I²) [N] (FINDINGS §5 #11). Zero when
 /// M = 0; infinite if I = 0 with M ≠ 0.
-pub fn crush_load_n(moment_nm: f64, rib_pitch_m: f64, h_avg_m: f64, t_e_m: f64, box_chord_m: f64, e_pa: f64, i: f64) -> f64 {
+pub fn crush_load_n(
+    moment_nm: f64,
+    rib_pitch_m: f64,
+    h_avg_m: f64,
+    t_e_m: f64,
+    box_chord_m: f64,
+    e_pa: f64,
+    i: f64,
+) -> f64 {
     if moment_nm == 0.0 {
         return 0.0;
     }
@@ -178,7 +197,7 @@ mod tests {
 
     #[test]
     fn lift_dynamic_pressure_is_exact() {
-        assert!(close(dynamic_pressure_pa(1.225, 189.0), 21_879.1125, 1e-15));
+        assert!(close(dynamic_pressure_pa(1.225, 189.0), 21879.1125, 1e-15));
     }
 
     #[test]
@@ -189,7 +208,7 @@ mod tests {
         assert!(close(te_mm, 3.24480964, 1e-8));
         let i = isp_thesis(2.8575, te_mm / 1000.0, 0.9975);
         assert!(close(i, 2.14518e-5, 5e-6));
-        let f = crush_load_n(750_324.9504, 0.6, 0.9975, te_mm / 1000.0, 2.8575, 7.3e10, i);
+        let f = crush_load_n(750324.9504, 0.6, 0.9975, te_mm / 1000.0, 2.8575, 7.3e10, i);
         assert!(close(f, 4.65006e7, 5e-6));
         let t = rib_thickness_m(f, 0.9975, 3.62, 7.3e10, 2.8575) * 1000.0;
         assert!(close(t, 39.4235, 2e-6));
@@ -199,9 +218,9 @@ mod tests {
 
     #[test]
     fn precedence_bug_is_m_h_over_c() {
-        let bug = compressive_load_n_per_m(750_324.9504, 2.8575, 0.9975, true);
-        let fixed = compressive_load_n_per_m(750_324.9504, 2.8575, 0.9975, false);
-        assert!(close(bug, 261_924.4578, 1e-9));
+        let bug = compressive_load_n_per_m(750324.9504, 2.8575, 0.9975, true);
+        let fixed = compressive_load_n_per_m(750324.9504, 2.8575, 0.9975, false);
+        assert!(close(bug, 261924.4578, 1e-9));
         assert!(close(fixed, 263_239.0, 1e-5));
     }
 

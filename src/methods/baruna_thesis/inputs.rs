@@ -264,13 +264,18 @@ impl LegacyInputs {
                     return Err(row_error(i, col, format!("expected a number, found {v}")));
                 }
             }
-            for (v, col) in [(r.chord_m, "chord"), (r.h_front_m, "h_front"), (r.h_rear_m, "h_rear")] {
+            for (v, col) in [(r.chord_m, "chord"), (r.h_front_m, "h_front"), (r.h_rear_m, "h_rear")]
+            {
                 if v <= 0.0 {
                     return Err(row_error(i, col, format!("must be > 0, found {v}")));
                 }
             }
             if r.engine_mass_kg < 0.0 {
-                return Err(row_error(i, "engine_mass", format!("must be ≥ 0, found {}", r.engine_mass_kg)));
+                return Err(row_error(
+                    i,
+                    "engine_mass",
+                    format!("must be ≥ 0, found {}", r.engine_mass_kg),
+                ));
             }
             if !(0.0..=1.0).contains(&r.eta) {
                 return Err(row_error(i, "eta", format!("must lie in [0, 1], found {}", r.eta)));
@@ -370,7 +375,8 @@ mod tests {
             LegacyError::Row {
                 row: 7,
                 column: "eta",
-                message: "stations must increase from root to tip, found 0.137837 after 0.137837".into()
+                message: "stations must increase from root to tip, found 0.137837 after 0.137837"
+                    .into()
             }
         );
         let mut i = LegacyInputs::thesis();

@@ -290,10 +290,14 @@ impl Quirk {
     pub fn parse_value(self, value: &str) -> Result<bool, QuirkError> {
         let v = normalise(value);
         let info = self.info();
-        if matches!(v.as_str(), "on" | "true" | "yes" | "1") || info.thesis_values.contains(&v.as_str()) {
+        if matches!(v.as_str(), "on" | "true" | "yes" | "1")
+            || info.thesis_values.contains(&v.as_str())
+        {
             return Ok(true);
         }
-        if matches!(v.as_str(), "off" | "false" | "no" | "0") || info.corrected_values.contains(&v.as_str()) {
+        if matches!(v.as_str(), "off" | "false" | "no" | "0")
+            || info.corrected_values.contains(&v.as_str())
+        {
             return Ok(false);
         }
         Err(QuirkError::BadValue {

@@ -140,9 +140,12 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
     // --- geometry
     let eta: Vec<f64> = rows.iter().map(|r| r.eta).collect();
     let chord: Vec<f64> = rows.iter().map(|r| r.chord_m).collect();
-    let box_chord: Vec<f64> = chord.iter().map(|&ch| f::box_chord_m(c.box_chord_fraction, ch)).collect();
-    let h_avg: Vec<f64> = rows.iter().map(|r| f::mean_spar_height_m(r.h_front_m, r.h_rear_m)).collect();
-    let depth: Vec<f64> = chord.iter().map(|&ch| f::section_depth_m(c.thickness_ratio, ch)).collect();
+    let box_chord: Vec<f64> =
+        chord.iter().map(|&ch| f::box_chord_m(c.box_chord_fraction, ch)).collect();
+    let h_avg: Vec<f64> =
+        rows.iter().map(|r| f::mean_spar_height_m(r.h_front_m, r.h_rear_m)).collect();
+    let depth: Vec<f64> =
+        chord.iter().map(|&ch| f::section_depth_m(c.thickness_ratio, ch)).collect();
     let area: Vec<f64> = (0..n).map(|k| f::section_area_m2(chord[k], depth[k])).collect();
     let fuel_depth: Vec<f64> = (0..n)
         .map(|k| {
@@ -153,7 +156,8 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
             }
         })
         .collect();
-    let fuel_area: Vec<f64> = (0..n).map(|k| f::section_area_m2(box_chord[k], fuel_depth[k])).collect();
+    let fuel_area: Vec<f64> =
+        (0..n).map(|k| f::section_area_m2(box_chord[k], fuel_depth[k])).collect();
 
     // --- strips (§5 #2, #3; §6)
     let actual_width = span::strip_widths_m(&eta, c.semi_span_m);
@@ -185,7 +189,8 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
     let fuel_shape = share_shape(&fuel_area);
     let wing_shape_sum: f64 = wing_shape.iter().sum();
     let fuel_shape_sum: f64 = fuel_shape.iter().sum();
-    let wing_total_kg = if on(Quirk::WingMass) { c.wing_mass_kg } else { c.wing_mass_weight_statement_kg };
+    let wing_total_kg =
+        if on(Quirk::WingMass) { c.wing_mass_kg } else { c.wing_mass_weight_statement_kg };
     let share = |total: f64, shape: &[f64], sum: f64, k: usize| {
         if carries_load(k) {
             f::mass_share_kg(total, shape[k], sum)
@@ -193,8 +198,10 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
             0.0
         }
     };
-    let wing_mass: Vec<f64> = (0..n).map(|k| share(wing_total_kg, &wing_shape, wing_shape_sum, k)).collect();
-    let fuel_mass: Vec<f64> = (0..n).map(|k| share(c.fuel_mass_kg, &fuel_shape, fuel_shape_sum, k)).collect();
+    let wing_mass: Vec<f64> =
+        (0..n).map(|k| share(wing_total_kg, &wing_shape, wing_shape_sum, k)).collect();
+    let fuel_mass: Vec<f64> =
+        (0..n).map(|k| share(c.fuel_mass_kg, &fuel_shape, fuel_shape_sum, k)).collect();
 
     // --- B1 wing inertia
     let wing_weight: Vec<f64> = wing_mass.iter().map(|&m| f::weight_n(m, g, n_design)).collect();
@@ -249,7 +256,8 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
         .collect();
 
     // --- B3 engines (point masses: carried whatever the strip switches)
-    let engine_weight: Vec<f64> = rows.iter().map(|r| f::weight_n(r.engine_mass_kg, g, n_design)).collect();
+    let engine_weight: Vec<f64> =
+        rows.iter().map(|r| f::weight_n(r.engine_mass_kg, g, n_design)).collect();
     let b3_shear = span::suffix_sum(&engine_weight);
     let b3_dm = span::moment_increments(&b3_shear, &arms, rule);
     let b3_bm = span::suffix_sum(&b3_dm);
@@ -316,11 +324,15 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
     let shear = span::shear_recurrence(&net_load, on(Quirk::TipOverrides));
     let bending = span::suffix_sum(&span::moment_increments(&shear, &arms, rule));
     let compressive: Vec<f64> = (0..n)
-        .map(|k| f::compressive_load_n_per_m(bending[k], box_chord[k], h_avg[k], on(Quirk::NPrecedence)))
+        .map(|k| {
+            f::compressive_load_n_per_m(bending[k], box_chord[k], h_avg[k], on(Quirk::NPrecedence))
+        })
         .collect();
     let mut t_skin_mm: Vec<f64> = compressive
         .iter()
-        .map(|&nl| f::skin_thickness_m(nl, c.stringer_pitch_m, c.k_skin, c.youngs_modulus_pa) * 1000.0)
+        .map(|&nl| {
+            f::skin_thickness_m(nl, c.stringer_pitch_m, c.k_skin, c.youngs_modulus_pa) * 1000.0
+        })
         .collect();
     if on(Quirk::TipOverrides) {
         t_skin_mm[tip] = t_skin_mm[tip - 1];
@@ -358,7 +370,8 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
     let strip_torque: Vec<f64> = (0..n)
         .map(|k| f::strip_torque_nm(ult, q_torque, area_section[k], rows[k].cm, chord[k]))
         .collect();
-    let torque = if torque_per_strip { strip_torque.clone() } else { span::suffix_sum(&strip_torque) };
+    let torque =
+        if torque_per_strip { strip_torque.clone() } else { span::suffix_sum(&strip_torque) };
     let d2: Vec<D2Row> = (0..n)
         .map(|k| {
             let r = &rows[k];
@@ -374,7 +387,9 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
             let q_front = f::web_shear_flow_n_per_m(shear[k], r.h_front_m, 1.0, qt_front);
             let q_rear = f::web_shear_flow_n_per_m(shear[k], r.h_rear_m, -1.0, qt_rear);
             let exponent = if on(Quirk::WebExponent) { 1 } else { 2 };
-            let web = |q: f64, h: f64| f::web_thickness_m(q, h, exponent, c.k_spar, c.youngs_modulus_pa) * 1000.0;
+            let web = |q: f64, h: f64| {
+                f::web_thickness_m(q, h, exponent, c.k_spar, c.youngs_modulus_pa) * 1000.0
+            };
             D2Row {
                 eta: eta[k],
                 chord_m: chord[k],
@@ -405,14 +420,23 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
     let stringer_area_mm2 = c.stringer_area_m2 * 1e6;
     let d3: Vec<D3Row> = (0..n)
         .map(|k| {
-            let te_mm = f::eq_panel_thickness_mm(t_skin_mm[k], stringer_area_mm2, c.stringer_pitch_m);
+            let te_mm =
+                f::eq_panel_thickness_mm(t_skin_mm[k], stringer_area_mm2, c.stringer_pitch_m);
             let te_m = te_mm / 1000.0;
             let i = if on(Quirk::IspFormula) {
                 f::isp_thesis(box_chord[k], te_m, h_avg[k])
             } else {
                 f::isp_box_m4(box_chord[k], te_m, h_avg[k])
             };
-            let crush = f::crush_load_n(bending[k], c.rib_pitch_m, h_avg[k], te_m, box_chord[k], c.youngs_modulus_pa, i);
+            let crush = f::crush_load_n(
+                bending[k],
+                c.rib_pitch_m,
+                h_avg[k],
+                te_m,
+                box_chord[k],
+                c.youngs_modulus_pa,
+                i,
+            );
             D3Row {
                 eta: eta[k],
                 t_skin_mm: t_skin_mm[k],
@@ -425,7 +449,13 @@ pub fn compute(inputs: &LegacyInputs, quirks: &Quirks) -> Result<ThesisSheet, Le
                 e_pa: c.youngs_modulus_pa,
                 rib_pitch_m: c.rib_pitch_m,
                 crush_load_n: crush,
-                t_rib_mm: f::rib_thickness_m(crush, h_avg[k], c.k_rib, c.youngs_modulus_pa, box_chord[k]) * 1000.0,
+                t_rib_mm: f::rib_thickness_m(
+                    crush,
+                    h_avg[k],
+                    c.k_rib,
+                    c.youngs_modulus_pa,
+                    box_chord[k],
+                ) * 1000.0,
                 t_rib_preliminary_mm: c.t_rib_report_m * 1000.0,
             }
         })
@@ -482,7 +512,7 @@ mod tests {
         let s = compute(&LegacyInputs::thesis(), &Quirks::all_on()).unwrap();
         let r0 = &s.rows[0];
         assert!((r0.combined_shear_n - 2_270_488.312).abs() < 1e-3);
-        assert!((r0.combined_moment_nm - 750_324.9504).abs() < 1e-4);
+        assert!((r0.combined_moment_nm - 750324.9504).abs() < 1e-4);
         assert!((r0.t_skin_mm - 2.84471122).abs() < 1e-8);
         assert!((r0.t_rib_mm - 39.4235).abs() < 1e-4);
         assert!((s.rows[1].torque_nm - 8316.841557).abs() < 1e-6);
@@ -491,8 +521,20 @@ mod tests {
         let json = serde_json::to_value(r0).unwrap();
         let keys: Vec<&str> = json.as_object().unwrap().keys().map(|k| k.as_str()).collect();
         let mut expected = vec![
-            "eta", "chord", "combined_shear", "combined_moment", "compressive_load", "t_skin_mm", "torque",
-            "q_front", "q_rear", "t_front_mm", "t_rear_mm", "eq_panel_thickness_mm", "i_sp", "crush_load",
+            "eta",
+            "chord",
+            "combined_shear",
+            "combined_moment",
+            "compressive_load",
+            "t_skin_mm",
+            "torque",
+            "q_front",
+            "q_rear",
+            "t_front_mm",
+            "t_rear_mm",
+            "eq_panel_thickness_mm",
+            "i_sp",
+            "crush_load",
             "t_rib_mm",
         ];
         let mut got = keys.clone();
