@@ -12,7 +12,7 @@ use super::sheet::{compute, ThesisSheet};
 /// **thicknesses in m**.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct RootValues {
-    /// Root shear [N].
+    /// Root shear \[N\].
     pub v: f64,
     /// Root bending moment [N m].
     pub m: f64,
@@ -21,13 +21,13 @@ pub struct RootValues {
     pub t: f64,
     /// Root cover running load N [N/m].
     pub n: f64,
-    /// Root skin thickness [m].
+    /// Root skin thickness \[m\].
     pub t_skin: f64,
-    /// Root front spar web thickness [m].
+    /// Root front spar web thickness \[m\].
     pub t_front: f64,
-    /// Root rear spar web thickness [m].
+    /// Root rear spar web thickness \[m\].
     pub t_rear: f64,
-    /// Root rib thickness [m].
+    /// Root rib thickness \[m\].
     pub t_rib: f64,
 }
 

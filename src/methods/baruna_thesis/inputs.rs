@@ -7,23 +7,23 @@
 use serde::Serialize;
 
 /// One row of the `Legacy` sheet: `row | eta [-] | chord [m] | cl [-] | cm [-] | h_front [m] |
-/// h_rear [m] | engine_mass [kg]` (FINDINGS §2, `tables/inputs.csv`). Row 0 is the root row;
+/// h_rear \[m\] | engine_mass \[kg\]` (FINDINGS §2, `tables/inputs.csv`). Row 0 is the root row;
 /// rows 1.. are OpenVSP strip centres.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LegacyRow {
-    /// Non-dimensional station η = y/(b/2) [-] (the sheet's "Wing Station [m]").
+    /// Non-dimensional station η = y/(b/2) [-] (the sheet's "Wing Station \[m\]").
     pub eta: f64,
-    /// Local chord c [m] (thesis: min(6.35, 6.8 − 3.634 η), FINDINGS §2).
+    /// Local chord c \[m\] (thesis: min(6.35, 6.8 − 3.634 η), FINDINGS §2).
     pub chord_m: f64,
     /// Section lift coefficient Cl [-] (OpenVSP, α = 0; C1 col 3).
     pub cl: f64,
     /// Section moment coefficient cm [-] ("moment coeff. per unit span", D2 col 5).
     pub cm: f64,
-    /// Front spar height h_f [m] (D2).
+    /// Front spar height h_f \[m\] (D2).
     pub h_front_m: f64,
-    /// Rear ("aft") spar height h_r [m] (D2).
+    /// Rear ("aft") spar height h_r \[m\] (D2).
     pub h_rear_m: f64,
-    /// Engine (point) mass at this row [kg] (B3: 1960 kg at rows 13 and 29).
+    /// Engine (point) mass at this row \[kg\] (B3: 1960 kg at rows 13 and 29).
     pub engine_mass_kg: f64,
 }
 
@@ -40,7 +40,7 @@ pub struct LegacyParameter {
     pub name: &'static str,
     /// SI unit of the value (the `unit` column of the sheet).
     pub unit: &'static str,
-    /// The thesis value [SI] ([`LegacyConstants::thesis`]).
+    /// The thesis value \[SI\] ([`LegacyConstants::thesis`]).
     pub thesis_value: f64,
     /// Meaning and source (the `note` column).
     pub note: &'static str,
@@ -135,7 +135,7 @@ legacy_constants! {
     mtow_kg: "mtow", "kg", 144560.0, "lift_trim=trimmed scales the lift to MTOW g/2 (FINDINGS §5 #17)";
     /// Root value 137.0648115 N/m of the unused "elliptic" dL column of C1.
     dl_root_n_per_m: "dl_root", "N/m", 137.0648115, "C1 dL = 137.0648115 sqrt(1-(2 eta/40.02)^2), unused (FINDINGS §2)";
-    /// Span 40.02 m in the unused dL column of C1 (η is plugged in as if it were y [m]).
+    /// Span 40.02 m in the unused dL column of C1 (η is plugged in as if it were y \[m\]).
     dl_span_m: "dl_span", "m", 40.02, "C1 dL span (FINDINGS §2)";
     /// The 0.8 mm "Skin Thickness (before)" of D1 (the uniform pre-thesis design).
     t_skin_report_m: "t_skin_report", "m", 0.0008, "D1 Skin Thickness (before), printed only";

@@ -16,20 +16,20 @@ use super::tables::{B1Row, B2Row, B3Row, C1Row, D1Row, D2Row, D3Row, Table};
 pub struct ThesisRow {
     /// Station η [-] (D1 "Wing Station").
     pub eta: f64,
-    /// Chord [m].
+    /// Chord \[m\].
     pub chord: f64,
-    /// D1 "Combined Shear Force" [N].
+    /// D1 "Combined Shear Force" \[N\].
     #[serde(rename = "combined_shear")]
     pub combined_shear_n: f64,
     /// D1 "Combined Bending Moment" [N m].
     #[serde(rename = "combined_moment")]
     pub combined_moment_nm: f64,
-    /// D1 "Compressive Load" [N/m] (printed "[N]").
+    /// D1 "Compressive Load" [N/m] (printed "\[N\]").
     #[serde(rename = "compressive_load")]
     pub compressive_load_n_per_m: f64,
-    /// D1 "Skin Thickness" [mm].
+    /// D1 "Skin Thickness" \[mm\].
     pub t_skin_mm: f64,
-    /// D2 "Torque" [N m] (printed "[N]").
+    /// D2 "Torque" [N m] (printed "\[N\]").
     #[serde(rename = "torque")]
     pub torque_nm: f64,
     /// D2 "q_f" [N/m].
@@ -38,18 +38,18 @@ pub struct ThesisRow {
     /// D2 "q_r" [N/m].
     #[serde(rename = "q_rear")]
     pub q_rear_n_per_m: f64,
-    /// D2 "t_f" [mm].
+    /// D2 "t_f" \[mm\].
     pub t_front_mm: f64,
-    /// D2 "t_r" [mm].
+    /// D2 "t_r" \[mm\].
     pub t_rear_mm: f64,
-    /// D3 "Eq. Panel Thickness" [mm].
+    /// D3 "Eq. Panel Thickness" \[mm\].
     pub eq_panel_thickness_mm: f64,
     /// D3 "Skin Panel 2nd Moment of Inertia" [m⁶ as the sheet has it; m⁴ with isp_formula=box].
     pub i_sp: f64,
-    /// D3 "Crush Load" [N].
+    /// D3 "Crush Load" \[N\].
     #[serde(rename = "crush_load")]
     pub crush_load_n: f64,
-    /// D3 "Rib Thickness" [mm].
+    /// D3 "Rib Thickness" \[mm\].
     pub t_rib_mm: f64,
 }
 
@@ -60,15 +60,15 @@ pub struct SheetFactors {
     pub design_load_factor: f64,
     /// Factor on the torque: 1, or 1.5 with `ultimate_factor` off (the sheet has no n on T).
     pub torque_factor: f64,
-    /// Lift dynamic pressure [Pa].
+    /// Lift dynamic pressure \[Pa\].
     pub q_lift_pa: f64,
-    /// Torque dynamic pressure [Pa] (cruise, or the lift q with `flight_condition` off).
+    /// Torque dynamic pressure \[Pa\] (cruise, or the lift q with `flight_condition` off).
     pub q_torque_pa: f64,
     /// Lift scale factor (1, or MTOW·g/2 ÷ ΣLift with `lift_trim` off).
     pub lift_trim_factor: f64,
-    /// Half-wing structural mass used [kg].
+    /// Half-wing structural mass used \[kg\].
     pub wing_mass_kg: f64,
-    /// W_f,n = m_f·g·n [N] (472 978.359 N in the thesis).
+    /// W_f,n = m_f·g·n \[N\] (472 978.359 N in the thesis).
     pub fuel_weight_n: f64,
 }
 

@@ -1,7 +1,7 @@
 //! Spanwise operations of the thesis workbook: strip widths, moment arms, tip-to-root shear
 //! sums and moment integration, each in its thesis form and the corrected form of its quirk.
 
-/// Strip widths Δy_k [m] of rows 1.. as OpenVSP strip centres: edges at the mid-points between
+/// Strip widths Δy_k \[m\] of rows 1.. as OpenVSP strip centres: edges at the mid-points between
 /// rows, the root station η_0 and the tip b/2 (FINDINGS §6). Row 0 (the root station) gets 0.
 pub fn strip_widths_m(eta: &[f64], semi_span_m: f64) -> Vec<f64> {
     let n = eta.len();
@@ -18,7 +18,7 @@ pub fn strip_widths_m(eta: &[f64], semi_span_m: f64) -> Vec<f64> {
 }
 
 /// Moment arm of a spanwise step Δη: Δη itself in the sheet (`lever_arm`=eta, FINDINGS §5 #1),
-/// Δy = Δη·b/2 [m] when corrected.
+/// Δy = Δη·b/2 \[m\] when corrected.
 pub fn lever_arm(d_eta: f64, semi_span_m: f64, arm_in_eta: bool) -> f64 {
     if arm_in_eta {
         d_eta

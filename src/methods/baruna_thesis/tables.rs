@@ -250,7 +250,7 @@ table_row! {
         cm: "cm (moment coeff. per unit span) [-]", "-", "input";
         /// Constant.
         rib_pitch_m: "Ribs Spacing [m]", "m", "= 0.6 (constant)";
-        /// Torque (printed "[N]").
+        /// Torque (printed "\[N\]").
         torque_nm: "Torque [N]", "N m", "= ½ρV²·S·cm·c per strip, eq 3.5 (torque_integrated; off: Σ_{j≥k} strip torques); ×1.5 with ultimate_factor off";
         /// Combined shear.
         shear_n: "Shear Force (Comb.) [N]", "N", "= D1 Combined Shear Force";
