@@ -1,4 +1,5 @@
 //! Sizing methods: `standard` (DESIGN §5) and `baruna_thesis` (legacy parity).
 
+pub mod baruna_thesis;
 pub mod cases;
 pub mod standard;
