@@ -25,8 +25,10 @@
 //! * Mass only on `CONM2`s (the beams are massless, so stiffness and mass stay separate, as in
 //!   the DLR FERMAT condensed model): one per node with mass carrying the distributed mass
 //!   lumped by [`BeamModel::lumped_masses`], offset X1 = cg aft of the axis, I22 = its pitch
-//!   inertia about its cg; one per point mass at its nearest GRID with offset (e, Δy, 0) and
-//!   I22. This is the Rust [`MassFormulation::Lumped`](crate::beam::MassFormulation) model.
+//!   inertia about its cg; one per point mass at its nearest GRID, offset from it to the mass's
+//!   true cg (x_ref(y_p) + e − x_ref,GRID, Δy, 0), and I22. For an unswept reference axis this is
+//!   the Rust [`MassFormulation::Lumped`](crate::beam::MassFormulation) model; hat lumping keeps
+//!   the mass, its first moments about x and y and its pitch inertia about the axis exactly.
 //! * `SPC1` set [`NastranOptions::spc_set_id`]: 123456 at the root GRID. When the model has no
 //!   edgewise stiffness, the edgewise DOFs 1 and 6 of every other GRID are constrained too and
 //!   I2 = I1 is written only to keep PBAR valid (I1·I2 > 0); the in-plane response is then not
@@ -203,16 +205,22 @@ pub fn nastran_bulk_data(model: &BeamModel, opts: &NastranOptions) -> Result<Str
     let n_el = model.n_elements();
     let has_edge = !model.ei_edge_nm2.is_empty();
     let mut out = String::new();
-    out.push_str("$ wingbox condensed beam of the half wing (SI units: N, m, kg, s)\n");
-    out.push_str("$ DOFs: T3 = w (up), R1 = dw/dy, R2 = twist (nose-up); root GRID 1 clamped\n");
-    out.push_str(&format!(
-        "$ MAT1 1: E_ref = {}, G_ref = {}; PBAR A = EA/E_ref, I1 = EI/E_ref, I2 = EI_edge/E_ref, J = GJ/G_ref\n",
-        real16(opts.e_ref_pa),
-        real16(opts.g_ref_pa)
-    ));
-    out.push_str("$ massless bars; mass on CONM2 (distributed mass lumped at the nodes, point masses at the nearest GRID)\n");
+    for line in [
+        "$ wingbox condensed beam of the half wing",
+        "$ units SI: N, m, kg, s; large-field format",
+        "$ DOFs: T3 = w (up), R1 = dw/dy, R2 = twist (nose-up)",
+        "$ root GRID 1 clamped by SPC1",
+        "$ MAT1 1 holds E_ref and G_ref; PBAR properties are",
+        "$ A = EA/E_ref, I1 = EI/E_ref, I2 = EI_edge/E_ref, J = GJ/G_ref",
+        "$ bars are massless; all mass is on CONM2: the distributed",
+        "$ mass lumped at the GRIDs, point masses at the nearest GRID",
+    ] {
+        out.push_str(line);
+        out.push('\n');
+    }
     if !has_edge {
-        out.push_str("$ edgewise stiffness not modelled: DOFs 1 and 6 constrained at every GRID, I2 = I1 placeholder\n");
+        out.push_str("$ edgewise stiffness not modelled: DOFs 1 and 6 are\n");
+        out.push_str("$ constrained at every GRID, I2 = I1 is a placeholder\n");
     }
 
     out.push_str("$ material\n");
@@ -263,8 +271,13 @@ pub fn nastran_bulk_data(model: &BeamModel, opts: &NastranOptions) -> Result<Str
     }
     for p in &model.point_masses {
         let node = model.nearest_node(p.y_m);
-        out.push_str(&format!("$ point mass {}\n", ascii_comment(&p.name)));
-        let offset = [p.x_offset_m, p.y_m - model.y_m[node], 0.0];
+        out.push_str(&format!("$ point mass {}\n", ascii_comment(&p.name, 58)));
+        // True position of the cg: reference axis at y_p (linear between nodes) + offset.
+        let x_ref_at_p = match model.locate(p.y_m) {
+            Some((e, xi)) => model.x_ref_m[e] + xi * (model.x_ref_m[e + 1] - model.x_ref_m[e]),
+            None => model.x_ref_m[node],
+        };
+        let offset = [x_ref_at_p + p.x_offset_m - model.x_ref_m[node], p.y_m - model.y_m[node], 0.0];
         conm2(&mut out, eid, node as u64 + 1, p.mass_kg, offset, p.pitch_inertia_kgm2);
         eid += 1;
     }
@@ -298,9 +311,9 @@ fn conm2(out: &mut String, eid: u64, grid: u64, mass_kg: f64, offset_m: [f64; 3]
     large_field_entry(out, "CONM2", &fields);
 }
 
-/// A name made safe for a `$` comment line: ASCII only, no line breaks.
-fn ascii_comment(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii() && !c.is_ascii_control() { c } else { '_' }).collect()
+/// A name made safe for a `$` comment line: ASCII only, no line breaks, at most `max` characters.
+fn ascii_comment(name: &str, max: usize) -> String {
+    name.chars().take(max).map(|c| if c.is_ascii() && !c.is_ascii_control() { c } else { '_' }).collect()
 }
 
 /// A complete normal-modes input file (SOL 103, Lanczos EIGRL for the first `n_modes`
