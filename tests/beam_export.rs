@@ -3,7 +3,9 @@
 //! nodes, section properties and masses that were written.
 
 use wingbox::beam::{BeamModel, BeamPointMass, MassFormulation};
-use wingbox::report::beam_export::{beam_csv, nastran_bulk_data, nastran_modes_deck, point_masses_csv, NastranOptions};
+use wingbox::report::beam_export::{
+    beam_csv, nastran_bulk_data, nastran_modes_deck, point_masses_csv, NastranOptions,
+};
 
 /// One bulk data entry: its name and fields 2, 3, … (continuations appended, field 10 of
 /// small-field lines dropped).
@@ -67,9 +69,15 @@ fn parse_bulk(text: &str) -> Vec<Entry> {
             let tokens: Vec<String> = line.split(',').map(|t| t.trim().to_string()).collect();
             let head = &tokens[0];
             if head.is_empty() || head.starts_with('+') || head.starts_with('*') {
-                out.last_mut().expect("continuation without parent").fields.extend(tokens[1..].iter().cloned());
+                out.last_mut()
+                    .expect("continuation without parent")
+                    .fields
+                    .extend(tokens[1..].iter().cloned());
             } else {
-                out.push(Entry { name: head.trim_end_matches('*').to_string(), fields: tokens[1..].to_vec() });
+                out.push(Entry {
+                    name: head.trim_end_matches('*').to_string(),
+                    fields: tokens[1..].to_vec(),
+                });
             }
             continue;
         }
@@ -97,7 +105,8 @@ fn rel(a: f64, b: f64) -> f64 {
 fn model(with_edge: bool) -> BeamModel {
     let n = 11;
     let y: Vec<f64> = (0..n).map(|i| 1.5 + 1.2 * i as f64).collect();
-    let s = |a: f64, b: f64| -> Vec<f64> { (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect() };
+    let s =
+        |a: f64, b: f64| -> Vec<f64> { (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect() };
     BeamModel {
         x_ref_m: y.iter().map(|y| 0.3 * y).collect(),
         y_m: y,
@@ -109,8 +118,20 @@ fn model(with_edge: bool) -> BeamModel {
         x_cg_offset_m: s(0.25, 0.05),
         torsional_inertia_kgm2_per_m: s(30.0, 1.2),
         point_masses: vec![
-            BeamPointMass { name: "engine".into(), y_m: 1.5 + 1.2 * 3.0, x_offset_m: -1.8, mass_kg: 2300.0, pitch_inertia_kgm2: 900.0 },
-            BeamPointMass { name: "tip tank".into(), y_m: 1.5 + 1.2 * 8.4, x_offset_m: 0.4, mass_kg: 150.0, pitch_inertia_kgm2: 0.0 },
+            BeamPointMass {
+                name: "engine".into(),
+                y_m: 1.5 + 1.2 * 3.0,
+                x_offset_m: -1.8,
+                mass_kg: 2300.0,
+                pitch_inertia_kgm2: 900.0,
+            },
+            BeamPointMass {
+                name: "tip tank".into(),
+                y_m: 1.5 + 1.2 * 8.4,
+                x_offset_m: 0.4,
+                mass_kg: 150.0,
+                pitch_inertia_kgm2: 0.0,
+            },
         ],
     }
 }
@@ -152,7 +173,10 @@ fn nastran_bulk_data_round_trips_nodes_properties_and_masses() {
     assert_eq!(props.len(), n - 1);
     for e in 0..n - 1 {
         let (bar, p) = (bars[e], props[e]);
-        assert_eq!((bar.int(0), bar.int(1), bar.int(2), bar.int(3)), (e as i64 + 1, e as i64 + 1, e as i64 + 1, e as i64 + 2));
+        assert_eq!(
+            (bar.int(0), bar.int(1), bar.int(2), bar.int(3)),
+            (e as i64 + 1, e as i64 + 1, e as i64 + 1, e as i64 + 2)
+        );
         assert_eq!((bar.real(4), bar.real(5), bar.real(6)), (0.0, 0.0, 1.0));
         assert_eq!((p.int(0), p.int(1)), (e as i64 + 1, 1));
         let mean = |v: &[f64]| 0.5 * (v[e] + v[e + 1]);
@@ -213,7 +237,11 @@ fn nastran_bulk_data_round_trips_nodes_properties_and_masses() {
     // Point masses: at the nearest GRID with their spanwise offset.
     let engine = conm2.iter().find(|c| (c.real(3) - 2300.0).abs() < 1e-6).unwrap();
     assert_eq!(engine.int(1), 4);
-    assert!(rel(engine.real(4), -1.8) < 1e-12 && engine.real(5).abs() < 1e-12 && rel(engine.real(10), 900.0) < 1e-12);
+    assert!(
+        rel(engine.real(4), -1.8) < 1e-12
+            && engine.real(5).abs() < 1e-12
+            && rel(engine.real(10), 900.0) < 1e-12
+    );
     let tank = conm2.iter().find(|c| (c.real(3) - 150.0).abs() < 1e-6).unwrap();
     assert_eq!(tank.int(1), 9);
     assert!(rel(tank.real(5), 1.2 * 0.4) < 1e-9, "Δy = {}", tank.real(5));
@@ -244,7 +272,11 @@ fn modes_deck_wraps_the_bulk_data() {
     let b = model(true);
     let deck = nastran_modes_deck(&b, &NastranOptions::default(), 12).unwrap();
     assert!(deck.starts_with("SOL 103\nCEND\n"));
-    assert!(deck.contains("\nSPC = 1\n") && deck.contains("\nMETHOD = 100\n") && deck.trim_end().ends_with("ENDDATA"));
+    assert!(
+        deck.contains("\nSPC = 1\n")
+            && deck.contains("\nMETHOD = 100\n")
+            && deck.trim_end().ends_with("ENDDATA")
+    );
     let entries = parse_bulk(&deck);
     let eigrl = of(&entries, "EIGRL");
     assert_eq!((eigrl[0].int(0), eigrl[0].int(3)), (100, 12));
@@ -305,4 +337,64 @@ fn exported_lumped_mass_model_is_close_to_consistent() {
     let (fc, fl) = (c.first_bending().unwrap().frequency_hz, l.first_bending().unwrap().frequency_hz);
     eprintln!("first bending consistent {fc:.5} Hz, lumped {fl:.5} Hz");
     assert!(rel(fl, fc) < 5e-3);
+}
+
+/// pyNastran (the reader named in the brief) reads the deck and finds the same model. Runs when
+/// `$WINGBOX_PYTHON` (default `python3`) can import pyNastran; otherwise it says so and passes,
+/// so `cargo test` needs only the Rust toolchain. `.ci/run` can install pyNastran to enable it.
+#[test]
+fn pynastran_reads_the_deck_when_available() {
+    let python = std::env::var("WINGBOX_PYTHON").unwrap_or_else(|_| "python3".to_string());
+    let probe = std::process::Command::new(&python).args(["-c", "import pyNastran"]).output();
+    if !matches!(&probe, Ok(o) if o.status.success()) {
+        eprintln!("skipped: '{python}' cannot import pyNastran");
+        return;
+    }
+    const SCRIPT: &str = r#"
+import sys, json
+from pyNastran.bdf.bdf import read_bdf
+from pyNastran.bdf.mesh_utils.mass_properties import mass_properties
+m = read_bdf(sys.argv[1], xref=True, debug=None)
+mass, cg, _ = mass_properties(m)
+print(json.dumps({
+  "sol": m.sol,
+  "grids": {str(k): list(map(float, v.get_position())) for k, v in m.nodes.items()},
+  "bars": {str(k): [int(n) for n in v.node_ids] + [int(v.pid)] for k, v in m.elements.items()},
+  "pbar": {str(k): [v.A, v.i1, v.i2, v.j] for k, v in m.properties.items()},
+  "mat": [m.materials[1].e, m.materials[1].g],
+  "mass": float(mass), "cg": list(map(float, cg)),
+  "spc": [[s.components, list(s.nodes)] for sid in m.spcs for s in m.spcs[sid]],
+}))
+"#;
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("beam.bdf");
+    let b = model(true);
+    let opts = NastranOptions::default();
+    std::fs::write(&path, nastran_modes_deck(&b, &opts, 10).unwrap()).unwrap();
+    let out = std::process::Command::new(&python).args(["-c", SCRIPT]).arg(&path).output().unwrap();
+    assert!(out.status.success(), "pyNastran failed: {}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let json_line = stdout.lines().rev().find(|l| l.starts_with('{')).expect("JSON output");
+    let v: serde_json::Value = serde_json::from_str(json_line).unwrap();
+    assert_eq!(v["sol"], 103);
+    let n = b.n_nodes();
+    for i in 0..n {
+        let g = &v["grids"][(i + 1).to_string()];
+        assert!(rel(g[0].as_f64().unwrap(), b.x_ref_m[i]) < 1e-9);
+        assert!(rel(g[1].as_f64().unwrap(), b.y_m[i]) < 1e-9);
+    }
+    for e in 0..n - 1 {
+        let id = (e + 1).to_string();
+        let bar: Vec<i64> = v["bars"][&id].as_array().unwrap().iter().map(|x| x.as_i64().unwrap()).collect();
+        assert_eq!(bar, vec![e as i64 + 1, e as i64 + 2, e as i64 + 1]);
+        let p: Vec<f64> = v["pbar"][&id].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        let mean = |a: &[f64]| 0.5 * (a[e] + a[e + 1]);
+        assert!(rel(p[0] * opts.e_ref_pa, mean(&b.ea_n)) < 1e-8);
+        assert!(rel(p[1] * opts.e_ref_pa, mean(&b.ei_nm2)) < 1e-8);
+        assert!(rel(p[2] * opts.e_ref_pa, mean(&b.ei_edge_nm2)) < 1e-8);
+        assert!(rel(p[3] * opts.g_ref_pa, mean(&b.gj_nm2)) < 1e-8);
+    }
+    assert!(rel(v["mass"].as_f64().unwrap(), b.total_mass_kg()) < 1e-9);
+    assert_eq!(v["spc"][0][0], "123456");
+    eprintln!("pyNastran read {n} GRIDs, {} PBARs, mass {} kg: all match", n - 1, v["mass"]);
 }

@@ -8,7 +8,9 @@
 use nalgebra::DVector;
 use std::f64::consts::PI;
 use wingbox::beam::assembly::{self, free_block, mass_matrix};
-use wingbox::beam::{modal_analysis, BeamError, BeamModel, BeamPointMass, MassFormulation, ModeKind, UniformBeam};
+use wingbox::beam::{
+    modal_analysis, BeamError, BeamModel, BeamPointMass, MassFormulation, ModeKind, UniformBeam,
+};
 
 const L: f64 = 15.0;
 const EI: f64 = 3.0e7;
@@ -50,7 +52,10 @@ fn uniform_cantilever_bending_frequencies() {
         let bending: Vec<_> = s.modes.iter().filter(|m| m.kind == ModeKind::Bending).collect();
         let e1 = rel(bending[0].omega_rad_s, bending_omega(1.875104));
         let e2 = rel(bending[1].omega_rad_s, bending_omega(4.694091));
-        eprintln!("{mass:?}: first bending error {e1:.2e}, second {e2:.2e}, f1 = {:.4} Hz", bending[0].frequency_hz);
+        eprintln!(
+            "{mass:?}: first bending error {e1:.2e}, second {e2:.2e}, f1 = {:.4} Hz",
+            bending[0].frequency_hz
+        );
         assert!(e1 < 5e-3 && e2 < 5e-3, "{mass:?}: {e1} {e2}");
         if mass == MassFormulation::Consistent {
             // Rayleigh–Ritz: consistent-mass frequencies are upper bounds, here to 1e-6.
@@ -142,7 +147,13 @@ fn offset_tip_mass_on_massless_beam_couples_bending_and_torsion() {
     let (mt, e, i) = (500.0, 0.6, 30.0);
     let mut b = uniform(8, 0.0);
     b.mass_kg_per_m = vec![0.0; 9];
-    b.point_masses.push(BeamPointMass { name: "store".into(), y_m: L, x_offset_m: e, mass_kg: mt, pitch_inertia_kgm2: i });
+    b.point_masses.push(BeamPointMass {
+        name: "store".into(),
+        y_m: L,
+        x_offset_m: e,
+        mass_kg: mt,
+        pitch_inertia_kgm2: i,
+    });
     let (kw, kp) = (3.0 * EI / L.powi(3), GJ / L);
     let (a, bb, c) = (mt * i, kw * (i + mt * e * e) + kp * mt, kw * kp);
     let disc = (bb * bb - 4.0 * a * c).sqrt();
@@ -170,7 +181,13 @@ fn offset_tip_mass_on_massless_beam_couples_bending_and_torsion() {
 fn trailing_edge_tip_mass_lowers_torsion_frequency() {
     let bare = modal_analysis(&uniform(40, IP), MassFormulation::Consistent).unwrap();
     let mut b = uniform(40, IP);
-    b.point_masses.push(BeamPointMass { name: "te".into(), y_m: L, x_offset_m: 1.0, mass_kg: 20.0, pitch_inertia_kgm2: 0.0 });
+    b.point_masses.push(BeamPointMass {
+        name: "te".into(),
+        y_m: L,
+        x_offset_m: 1.0,
+        mass_kg: 20.0,
+        pitch_inertia_kgm2: 0.0,
+    });
     let s = modal_analysis(&b, MassFormulation::Consistent).unwrap();
     let (t0, t1) = (bare.first_torsion().unwrap().frequency_hz, s.first_torsion().unwrap().frequency_hz);
     assert!(t1 < 0.9 * t0, "{t0} -> {t1}");
@@ -221,11 +238,23 @@ fn errors_for_no_mass_and_singular_stiffness() {
     assert_eq!(modal_analysis(&b, MassFormulation::Consistent), Err(BeamError::NoMass));
     let mut b = uniform(5, IP);
     b.ei_nm2[0] = -3.0;
-    assert!(matches!(modal_analysis(&b, MassFormulation::Consistent), Err(BeamError::SingularStiffness { .. })));
+    assert!(matches!(
+        modal_analysis(&b, MassFormulation::Consistent),
+        Err(BeamError::SingularStiffness { .. })
+    ));
     let mut b = uniform(5, IP);
     b.torsional_inertia_kgm2_per_m[2] = -1.0;
     assert!(matches!(modal_analysis(&b, MassFormulation::Consistent), Err(BeamError::NegativeMass { .. })));
     let mut b = uniform(5, IP);
-    b.point_masses.push(BeamPointMass { name: "far".into(), y_m: 2.0 * L, x_offset_m: 0.0, mass_kg: 1.0, pitch_inertia_kgm2: 0.0 });
-    assert!(matches!(modal_analysis(&b, MassFormulation::Consistent), Err(BeamError::PointMassOutside { .. })));
+    b.point_masses.push(BeamPointMass {
+        name: "far".into(),
+        y_m: 2.0 * L,
+        x_offset_m: 0.0,
+        mass_kg: 1.0,
+        pitch_inertia_kgm2: 0.0,
+    });
+    assert!(matches!(
+        modal_analysis(&b, MassFormulation::Consistent),
+        Err(BeamError::PointMassOutside { .. })
+    ));
 }

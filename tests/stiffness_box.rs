@@ -15,7 +15,14 @@ fn rel(a: f64, b: f64) -> f64 {
 
 fn box_section(b: f64, h_f: f64, h_r: f64) -> BoxSection {
     let h = 0.5 * (h_f + h_r);
-    BoxSection { width_m: b, h_front_m: h_f, h_rear_m: h_r, depth_m: h, enclosed_area_m2: b * h, x_ref_m: 0.0 }
+    BoxSection {
+        width_m: b,
+        h_front_m: h_f,
+        h_rear_m: h_r,
+        depth_m: h,
+        enclosed_area_m2: b * h,
+        x_ref_m: 0.0,
+    }
 }
 
 fn al() -> SectionModuli {
@@ -42,7 +49,9 @@ fn symmetric_box_matches_hand_formulas() {
     let (b, h, t_s, t_w, a_st) = (0.9, 0.24, 2e-3, 3e-3, 100e-6);
     let s = section_stiffness(&box_section(b, h, h), &thicknesses(t_s, t_s, a_st, t_w), &al()).unwrap();
     let t_e = t_s + a_st / 0.15;
-    let ei = 2.0 * E * b * t_e * (h / 2.0).powi(2) + 2.0 * E * b * t_s.powi(3) / 12.0 + 2.0 * E * t_w * h.powi(3) / 12.0;
+    let ei = 2.0 * E * b * t_e * (h / 2.0).powi(2)
+        + 2.0 * E * b * t_s.powi(3) / 12.0
+        + 2.0 * E * t_w * h.powi(3) / 12.0;
     let gj = 4.0 * (b * h).powi(2) * G / (2.0 * b / t_s + 2.0 * h / t_w);
     let ea = 2.0 * E * b * t_e + 2.0 * E * t_w * h;
     assert!(rel(s.ei_nm2, ei) < 1e-12, "EI {} vs {ei}", s.ei_nm2);
@@ -53,7 +62,9 @@ fn symmetric_box_matches_hand_formulas() {
     assert!(rel(s.ea_n, 4.56144e8) < 1e-6);
     assert!(s.neutral_axis_z_m.abs() < 1e-15);
     // Edgewise: covers 2 E b³ t_e/12 + webs at ±b/2: 2 E t_w h (b/2)² (+ web own t³h/12 terms).
-    let ei_edge = 2.0 * E * t_e * b.powi(3) / 12.0 + 2.0 * E * t_w * h * (b / 2.0).powi(2) + 2.0 * E * h * t_w.powi(3) / 12.0;
+    let ei_edge = 2.0 * E * t_e * b.powi(3) / 12.0
+        + 2.0 * E * t_w * h * (b / 2.0).powi(2)
+        + 2.0 * E * h * t_w.powi(3) / 12.0;
     assert!(rel(s.ei_edge_nm2, ei_edge) < 1e-12);
 }
 
@@ -67,7 +78,9 @@ fn unequal_covers_shift_the_neutral_axis() {
     let (ea_u, ea_l, ea_w) = (E * b * t_u, E * b * t_l, 2.0 * E * t_w * h);
     let ea = ea_u + ea_l + ea_w;
     let z_na = (ea_u - ea_l) * (h / 2.0) / ea;
-    let ei_mid = (ea_u + ea_l) * (h / 2.0).powi(2) + E * b * (t_u.powi(3) + t_l.powi(3)) / 12.0 + 2.0 * E * t_w * h.powi(3) / 12.0;
+    let ei_mid = (ea_u + ea_l) * (h / 2.0).powi(2)
+        + E * b * (t_u.powi(3) + t_l.powi(3)) / 12.0
+        + 2.0 * E * t_w * h.powi(3) / 12.0;
     assert!(rel(s.neutral_axis_z_m, z_na) < 1e-12, "{} vs {z_na}", s.neutral_axis_z_m);
     assert!(z_na > 0.0, "the thicker upper cover pulls the axis up");
     assert!(rel(s.ei_nm2, ei_mid - ea * z_na * z_na) < 1e-12);
@@ -85,7 +98,9 @@ fn stringer_material_is_modulus_weighted() {
     let sec = box_section(b, h, h);
     let s = section_stiffness(&sec, &thicknesses(t_s, t_s, a_st, t_w), &moduli).unwrap();
     let ea_cover = b * (E * t_s + 2.0 * E * a_st / 0.15);
-    let ei = 2.0 * ea_cover * (h / 2.0).powi(2) + 2.0 * E * b * t_s.powi(3) / 12.0 + 2.0 * E * t_w * h.powi(3) / 12.0;
+    let ei = 2.0 * ea_cover * (h / 2.0).powi(2)
+        + 2.0 * E * b * t_s.powi(3) / 12.0
+        + 2.0 * E * t_w * h.powi(3) / 12.0;
     assert!(rel(s.ei_nm2, ei) < 1e-12);
     let plain = section_stiffness(&sec, &thicknesses(t_s, t_s, 0.0, t_w), &al()).unwrap();
     assert!(rel(s.gj_nm2, plain.gj_nm2) < 1e-15);
@@ -102,7 +117,9 @@ fn unequal_spars_and_web_material() {
     moduli.g_spar_pa = g_sp;
     let s = section_stiffness(&box_section(b, h_f, h_r), &thicknesses(t_s, t_s, 0.0, t_w), &moduli).unwrap();
     let h: f64 = 0.25;
-    let ei = 2.0 * E * b * t_s * (h / 2.0).powi(2) + 2.0 * E * b * t_s.powi(3) / 12.0 + 113.8e9 * t_w * (h_f.powi(3) + h_r.powi(3)) / 12.0;
+    let ei = 2.0 * E * b * t_s * (h / 2.0).powi(2)
+        + 2.0 * E * b * t_s.powi(3) / 12.0
+        + 113.8e9 * t_w * (h_f.powi(3) + h_r.powi(3)) / 12.0;
     assert!(rel(s.ei_nm2, ei) < 1e-12);
     let gj = 4.0 * (b * h).powi(2) / (2.0 * b / (G * t_s) + h_f / (g_sp * t_w) + h_r / (g_sp * t_w));
     assert!(rel(s.gj_nm2, gj) < 1e-12);
@@ -117,7 +134,13 @@ fn megson_ex_18_2_closed_and_open_cells() {
     let j = bredt_torsion_constant_m4(0.02, &[(0.9, 1.5e-3), (0.3, 1.5e-3)]);
     assert!(rel(j, 2e-6) < 1e-12, "J = {j} m^4");
     let g = 25e9;
-    let closed = bredt_gj_nm2(0.02, &[Wall { length_m: 0.9, thickness_m: 1.5e-3, g_pa: g }, Wall { length_m: 0.3, thickness_m: 1.5e-3, g_pa: g }]);
+    let closed = bredt_gj_nm2(
+        0.02,
+        &[
+            Wall { length_m: 0.9, thickness_m: 1.5e-3, g_pa: g },
+            Wall { length_m: 0.3, thickness_m: 1.5e-3, g_pa: g },
+        ],
+    );
     assert!(rel(closed * 1e6, 5000e7) < 1e-12, "(GJ)_cl = {} N mm^2", closed * 1e6);
     let open = open_section_gj_nm2(&[Wall { length_m: 0.9, thickness_m: 2e-3, g_pa: g }]);
     assert!(rel(open * 1e6, 6e7) < 1e-12, "(GJ)_op = {} N mm^2", open * 1e6);

@@ -104,7 +104,9 @@ pub enum BeamError {
         value: f64,
     },
     /// A point mass lies outside the beam.
-    #[error("beam model: point mass '{name}' at y = {y_m} m is outside the beam ({y_root_m} m to {y_tip_m} m)")]
+    #[error(
+        "beam model: point mass '{name}' at y = {y_m} m is outside the beam ({y_root_m} m to {y_tip_m} m)"
+    )]
     PointMassOutside {
         /// Its name.
         name: String,
@@ -138,6 +140,8 @@ pub enum BeamError {
         message: String,
     },
     /// The model has no mass, so it has no finite natural frequency.
-    #[error("beam: the model has no mass on its free degrees of freedom, so it has no finite natural frequency")]
+    #[error(
+        "beam: the model has no mass on its free degrees of freedom, so it has no finite natural frequency"
+    )]
     NoMass,
 }

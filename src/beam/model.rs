@@ -91,11 +91,7 @@ impl UniformBeam {
     /// no edgewise stiffness.
     pub fn build(&self) -> Result<BeamModel, BeamError> {
         if self.n_elements == 0 {
-            return Err(BeamError::BadParameter {
-                name: "n_elements",
-                value: 0.0,
-                expected: "at least 1",
-            });
+            return Err(BeamError::BadParameter { name: "n_elements", value: 0.0, expected: "at least 1" });
         }
         let n = self.n_elements + 1;
         let y_m = (0..n).map(|i| self.length_m * i as f64 / self.n_elements as f64).collect();
@@ -191,7 +187,11 @@ impl BeamModel {
         check_len("torsional_inertia_kgm2_per_m", &self.torsional_inertia_kgm2_per_m, n)?;
         for i in 1..n {
             if self.y_m[i] <= self.y_m[i - 1] {
-                return Err(BeamError::NotIncreasing { index: i, y_prev_m: self.y_m[i - 1], y_m: self.y_m[i] });
+                return Err(BeamError::NotIncreasing {
+                    index: i,
+                    y_prev_m: self.y_m[i - 1],
+                    y_m: self.y_m[i],
+                });
             }
         }
         check_positive("ei_nm2", &self.ei_nm2)?;
@@ -222,7 +222,12 @@ impl BeamModel {
                 });
             }
             if p.y_m < y_root_m || p.y_m > y_tip_m {
-                return Err(BeamError::PointMassOutside { name: p.name.clone(), y_m: p.y_m, y_root_m, y_tip_m });
+                return Err(BeamError::PointMassOutside {
+                    name: p.name.clone(),
+                    y_m: p.y_m,
+                    y_root_m,
+                    y_tip_m,
+                });
             }
         }
         Ok(())

@@ -169,7 +169,8 @@ fn large_field_entry(out: &mut String, name: &str, fields: &[Field]) {
     let fields = &fields[..last];
     let chunks: Vec<&[Field]> = if fields.is_empty() { vec![&[]] } else { fields.chunks(4).collect() };
     for (line_no, chunk) in chunks.iter().enumerate() {
-        let mut line = if line_no == 0 { format!("{:<8}", format!("{name}*")) } else { format!("{:<8}", "*") };
+        let mut line =
+            if line_no == 0 { format!("{:<8}", format!("{name}*")) } else { format!("{:<8}", "*") };
         for f in chunk.iter() {
             let text = match f {
                 Field::Int(i) => i.to_string(),
@@ -190,7 +191,11 @@ fn check_options(opts: &NastranOptions) -> Result<(), BeamError> {
         }
     }
     if opts.spc_set_id == 0 {
-        return Err(BeamError::BadParameter { name: "spc_set_id", value: 0.0, expected: "a positive set id" });
+        return Err(BeamError::BadParameter {
+            name: "spc_set_id",
+            value: 0.0,
+            expected: "a positive set id",
+        });
     }
     Ok(())
 }
@@ -224,7 +229,11 @@ pub fn nastran_bulk_data(model: &BeamModel, opts: &NastranOptions) -> Result<Str
     }
 
     out.push_str("$ material\n");
-    large_field_entry(&mut out, "MAT1", &[Int(1), Real(opts.e_ref_pa), Real(opts.g_ref_pa), Blank, Real(0.0)]);
+    large_field_entry(
+        &mut out,
+        "MAT1",
+        &[Int(1), Real(opts.e_ref_pa), Real(opts.g_ref_pa), Blank, Real(0.0)],
+    );
 
     out.push_str("$ nodes on the reference axis\n");
     for i in 0..n {
@@ -266,7 +275,14 @@ pub fn nastran_bulk_data(model: &BeamModel, opts: &NastranOptions) -> Result<Str
         if lump.mass_kg == 0.0 && lump.pitch_inertia_kgm2 == 0.0 {
             continue;
         }
-        conm2(&mut out, eid, lump.node as u64 + 1, lump.mass_kg, [lump.x_offset_m, 0.0, 0.0], lump.pitch_inertia_kgm2);
+        conm2(
+            &mut out,
+            eid,
+            lump.node as u64 + 1,
+            lump.mass_kg,
+            [lump.x_offset_m, 0.0, 0.0],
+            lump.pitch_inertia_kgm2,
+        );
         eid += 1;
     }
     for p in &model.point_masses {
@@ -318,7 +334,11 @@ fn ascii_comment(name: &str, max: usize) -> String {
 
 /// A complete normal-modes input file (SOL 103, Lanczos EIGRL for the first `n_modes`
 /// modes, SPC set selected) around [`nastran_bulk_data`].
-pub fn nastran_modes_deck(model: &BeamModel, opts: &NastranOptions, n_modes: u32) -> Result<String, BeamError> {
+pub fn nastran_modes_deck(
+    model: &BeamModel,
+    opts: &NastranOptions,
+    n_modes: u32,
+) -> Result<String, BeamError> {
     if n_modes == 0 {
         return Err(BeamError::BadParameter { name: "n_modes", value: 0.0, expected: "at least 1" });
     }
@@ -326,7 +346,11 @@ pub fn nastran_modes_deck(model: &BeamModel, opts: &NastranOptions, n_modes: u32
     let mut out = String::new();
     out.push_str("SOL 103\nCEND\nTITLE = WINGBOX CONDENSED BEAM NORMAL MODES\n");
     out.push_str(&format!("SPC = {}\nMETHOD = 100\nDISPLACEMENT = ALL\nBEGIN BULK\n", opts.spc_set_id));
-    large_field_entry(&mut out, "EIGRL", &[Field::Int(100), Field::Blank, Field::Blank, Field::Int(u64::from(n_modes))]);
+    large_field_entry(
+        &mut out,
+        "EIGRL",
+        &[Field::Int(100), Field::Blank, Field::Blank, Field::Int(u64::from(n_modes))],
+    );
     out.push_str(&bulk);
     out.push_str("ENDDATA\n");
     Ok(out)
@@ -352,7 +376,11 @@ mod tests {
     #[test]
     fn large_field_layout() {
         let mut s = String::new();
-        large_field_entry(&mut s, "GRID", &[Field::Int(12), Field::Blank, Field::Real(1.0), Field::Real(2.5), Field::Real(0.0)]);
+        large_field_entry(
+            &mut s,
+            "GRID",
+            &[Field::Int(12), Field::Blank, Field::Real(1.0), Field::Real(2.5), Field::Real(0.0)],
+        );
         let lines: Vec<&str> = s.lines().collect();
         assert_eq!(lines.len(), 2);
         assert_eq!(&lines[0][..8], "GRID*   ");
