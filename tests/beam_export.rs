@@ -188,7 +188,7 @@ fn nastran_bulk_data_round_trips_nodes_properties_and_masses() {
 
     // Masses: every CONM2 has a unique element id above the CBAR ids; totals and moments match.
     let conm2 = of(&entries, "CONM2");
-    let lumps = b.lumped_masses();
+    let lumps = b.lumped_masses().unwrap();
     assert_eq!(conm2.len(), lumps.iter().filter(|l| l.mass_kg > 0.0).count() + 2);
     let mut ids: Vec<i64> = conm2.iter().map(|c| c.int(0)).chain(bars.iter().map(|c| c.int(0))).collect();
     ids.sort();

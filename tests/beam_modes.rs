@@ -199,7 +199,7 @@ fn modes_are_mass_normalised_and_orthogonal() {
     let mut b = uniform(20, IP);
     b.x_cg_offset_m = vec![0.3; 21];
     let s = modal_analysis(&b, MassFormulation::Consistent).unwrap();
-    let m = free_block(&mass_matrix(&b, MassFormulation::Consistent));
+    let m = free_block(&mass_matrix(&b, MassFormulation::Consistent).unwrap());
     let vec_of = |k: usize| {
         let mode = &s.modes[k];
         let mut v = DVector::zeros(3 * 20);

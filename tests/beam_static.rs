@@ -148,6 +148,10 @@ fn tapered_beam_converges_to_unit_load_integral() {
         let s = solve_static(&b, &BeamLoads { nodal_force_z_n: f, ..Default::default() }).unwrap();
         errors.push(rel(s.tip_deflection_m, exact));
     }
+    eprintln!(
+        "tapered tip deflection error at 10/20/40 elements: {:.2e} {:.2e} {:.2e}",
+        errors[0], errors[1], errors[2]
+    );
     // Element-mean EI: second-order convergence (error / 4 per halving of the element size).
     assert!(errors[2] < 1e-4, "{errors:?}");
     assert!(errors[0] / errors[1] > 3.5 && errors[1] / errors[2] > 3.5, "{errors:?}");

@@ -7,6 +7,7 @@
 
 use super::element::{self, Matrix6};
 use super::model::BeamModel;
+use super::BeamError;
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
@@ -48,18 +49,20 @@ fn scatter(global: &mut DMatrix<f64>, first_node: usize, local: &Matrix6) {
     }
 }
 
-/// Global stiffness matrix (3n × 3n), unconstrained. Call on a validated model.
-pub fn stiffness_matrix(model: &BeamModel) -> DMatrix<f64> {
+/// Global stiffness matrix (3n × 3n), unconstrained. Errors for an invalid model.
+pub fn stiffness_matrix(model: &BeamModel) -> Result<DMatrix<f64>, BeamError> {
+    model.validate()?;
     let n = DOF_PER_NODE * model.n_nodes();
     let mut k = DMatrix::zeros(n, n);
     for e in 0..model.n_elements() {
         scatter(&mut k, e, &element::stiffness(&model.element(e)));
     }
-    k
+    Ok(k)
 }
 
-/// Global mass matrix (3n × 3n), unconstrained. Call on a validated model.
-pub fn mass_matrix(model: &BeamModel, formulation: MassFormulation) -> DMatrix<f64> {
+/// Global mass matrix (3n × 3n), unconstrained. Errors for an invalid model.
+pub fn mass_matrix(model: &BeamModel, formulation: MassFormulation) -> Result<DMatrix<f64>, BeamError> {
+    model.validate()?;
     let n = DOF_PER_NODE * model.n_nodes();
     let mut m = DMatrix::zeros(n, n);
     match formulation {
@@ -84,7 +87,7 @@ pub fn mass_matrix(model: &BeamModel, formulation: MassFormulation) -> DMatrix<f
             }
         }
         MassFormulation::Lumped => {
-            for lump in model.lumped_masses() {
+            for lump in model.lumped_masses()? {
                 let (iw, ip) = (dof(lump.node, W), dof(lump.node, PHI));
                 let s = lump.mass_kg * lump.x_offset_m;
                 m[(iw, iw)] += lump.mass_kg;
@@ -108,7 +111,7 @@ pub fn mass_matrix(model: &BeamModel, formulation: MassFormulation) -> DMatrix<f
             }
         }
     }
-    m
+    Ok(m)
 }
 
 /// The free (unclamped) block of a global matrix: rows and columns of the root node removed.
@@ -172,7 +175,7 @@ mod tests {
         // ∫ m = 8 kg (+7), ∫ m e = 0.2·8 = 1.6 (−2.8), ∫ (I + m e²) = 0.5·4 + 0.04·8 = 2.32 (+0.9 + 7·0.16).
         let (mass, moment, inertia) = (15.0, 1.6 - 2.8, 2.32 + 0.9 + 1.12);
         for f in [MassFormulation::Consistent, MassFormulation::Lumped] {
-            let m = mass_matrix(&beam, f);
+            let m = mass_matrix(&beam, f).unwrap();
             let mut uw = DVector::zeros(3 * n);
             let mut up = DVector::zeros(3 * n);
             for i in 0..n {

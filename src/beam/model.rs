@@ -233,9 +233,9 @@ impl BeamModel {
         Ok(())
     }
 
-    /// The section data of element `e` (between nodes e and e + 1). `e` < [`Self::n_elements`]
-    /// on a validated model.
-    pub fn element(&self, e: usize) -> ElementSection {
+    /// The section data of element `e` (between nodes e and e + 1); `e` < [`Self::n_elements`]
+    /// of a validated model (crate-internal: callers index it only after [`Self::validate`]).
+    pub(crate) fn element(&self, e: usize) -> ElementSection {
         let (a, b) = (e, e + 1);
         ElementSection {
             length_m: self.y_m[b] - self.y_m[a],
@@ -289,8 +289,9 @@ impl BeamModel {
     /// M_i = ∫ m H_i dy, S_i = ∫ m e H_i dy, J_i = ∫ (I + m e²) H_i dy; the nodal mass has its
     /// centre of gravity at S_i/M_i and pitch inertia J_i − S_i²/M_i about it. This preserves
     /// the total mass, its first moment about the reference axis and its pitch inertia about
-    /// the axis. Point masses are not included. Call on a validated model.
-    pub fn lumped_masses(&self) -> Vec<NodalMass> {
+    /// the axis. Point masses are not included. Errors for an invalid model.
+    pub fn lumped_masses(&self) -> Result<Vec<NodalMass>, BeamError> {
+        self.validate()?;
         let n = self.n_nodes();
         let mut m = vec![0.0; n];
         let mut s = vec![0.0; n];
@@ -303,12 +304,12 @@ impl BeamModel {
                 j[e + k] += lump.inertia_axis_kgm2;
             }
         }
-        (0..n)
+        Ok((0..n)
             .map(|i| {
                 let x_offset_m = if m[i] > 0.0 { s[i] / m[i] } else { 0.0 };
                 let about_cg = if m[i] > 0.0 { j[i] - s[i] * s[i] / m[i] } else { j[i] };
                 NodalMass { node: i, mass_kg: m[i], x_offset_m, pitch_inertia_kgm2: about_cg.max(0.0) }
             })
-            .collect()
+            .collect())
     }
 }

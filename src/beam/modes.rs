@@ -87,8 +87,8 @@ impl ModalSolution {
 /// ```
 pub fn modal_analysis(model: &BeamModel, mass: MassFormulation) -> Result<ModalSolution, BeamError> {
     model.validate()?;
-    let k = assembly::free_block(&assembly::stiffness_matrix(model));
-    let m = assembly::free_block(&assembly::mass_matrix(model, mass));
+    let k = assembly::free_block(&assembly::stiffness_matrix(model)?);
+    let m = assembly::free_block(&assembly::mass_matrix(model, mass)?);
     let n = k.nrows();
     let chol = nalgebra::Cholesky::new(k.clone()).ok_or(BeamError::Numerical { matrix: "stiffness" })?;
     let l = chol.l();

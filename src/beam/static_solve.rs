@@ -107,7 +107,7 @@ pub fn load_vector(model: &BeamModel, loads: &BeamLoads) -> Result<DVector<f64>,
 pub fn solve_static(model: &BeamModel, loads: &BeamLoads) -> Result<StaticSolution, BeamError> {
     model.validate()?;
     let f = assembly::free_vector(&load_vector(model, loads)?);
-    let k = assembly::free_block(&assembly::stiffness_matrix(model));
+    let k = assembly::free_block(&assembly::stiffness_matrix(model)?);
     let chol = nalgebra::Cholesky::new(k).ok_or(BeamError::Numerical { matrix: "stiffness" })?;
     let u = chol.solve(&f);
     if u.iter().any(|x| !x.is_finite()) {

@@ -271,7 +271,7 @@ pub fn nastran_bulk_data(model: &BeamModel, opts: &NastranOptions) -> Result<Str
 
     out.push_str("$ masses\n");
     let mut eid = n as u64;
-    for lump in model.lumped_masses() {
+    for lump in model.lumped_masses()? {
         if lump.mass_kg == 0.0 && lump.pitch_inertia_kgm2 == 0.0 {
             continue;
         }
