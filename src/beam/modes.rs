@@ -3,8 +3,8 @@
 //!
 //! Method: K (free DOFs) is symmetric positive definite, so with its Cholesky factor K = L Lᵀ
 //! the problem becomes the standard symmetric one C z = λ z, C = L⁻¹ M L⁻ᵀ, λ = 1/ω²,
-//! φ = L⁻ᵀ z (Bathe, *Finite Element Procedures*, ch. 10, transformation of the generalized eigenproblem to
-//! standard form, with the roles of K and M exchanged).
+//! φ = L⁻ᵀ z (Bathe, *Finite Element Procedures*, ch. 10, transformation of the generalized
+//! eigenproblem to standard form, with the roles of K and M exchanged).
 //! Factoring K instead of M means M only needs to be positive semi-definite: DOFs without mass
 //! (rotations of a lumped model, a massless stretch of beam, zero torsional inertia) give
 //! λ = 0, an infinite frequency, and are dropped. This is the same as condensing the massless
