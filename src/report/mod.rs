@@ -1,5 +1,6 @@
 //! Outputs: the annotated workbook, JSON, terminal summary and SVG plots.
 
+pub mod beam_export;
 pub mod files;
 pub mod input_workbook;
 pub mod json;

@@ -8,6 +8,7 @@ pub mod criteria;
 pub mod gauges;
 pub mod mass;
 pub mod ribs;
+pub mod stiffness;
 pub mod webs;
 
 pub use component::ComponentResult;
