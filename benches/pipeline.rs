@@ -1,0 +1,70 @@
+//! Compute-only benchmarks of the sizing pipeline (issue 9): envelope + loads + sizing.
+//!
+//! * `baruna/size`: Baruna-1 (`aircraft/baruna.xlsx`, 42 stations × 36 generated cases), the
+//!   workbook read once outside the timed loop; each iteration builds the flight envelope,
+//!   selects the cases and runs method `standard` (loads of every case, envelope, sizing, mass).
+//! * `grid/N×C`: `rectangular_wing(N)` with C explicit cases (n from −1 to 3.8, V from 60 to
+//!   160 m/s), N ∈ {40, 400, 4000}, C ∈ {10, 100, 1000}; throughput in station-case
+//!   evaluations (criterion `Throughput::Elements(N·C)`).
+//!
+//! Run with `cargo bench --bench pipeline`; `scripts/bench_end_to_end.sh` runs the whole-process
+//! and LibreOffice comparisons.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
+use wingbox::methods::standard;
+use wingbox::model::{example::rectangular_wing, Aircraft, CaseKind, CasesMode, LoadCase};
+
+/// `rectangular_wing(n)` with `c` explicit cases spread over n ∈ [−1, 3.8] and V ∈ [60, 160] m/s.
+pub fn synthetic(n_stations: usize, n_cases: usize) -> (Aircraft, Vec<LoadCase>) {
+    let mut ac = rectangular_wing(n_stations);
+    ac.cases_mode = CasesMode::Explicit;
+    let cases = (0..n_cases)
+        .map(|i| {
+            let f = if n_cases > 1 { i as f64 / (n_cases - 1) as f64 } else { 0.5 };
+            LoadCase {
+                id: format!("C{i}"),
+                mass_case: 0,
+                n_limit: -1.0 + 4.8 * f,
+                v_eas_mps: 60.0 + 100.0 * ((i * 7919) % n_cases.max(1)) as f64 / n_cases.max(1) as f64,
+                altitude_m: 0.0,
+                kind: CaseKind::Explicit,
+            }
+        })
+        .collect();
+    (ac, cases)
+}
+
+fn baruna(c: &mut Criterion) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna.xlsx");
+    let ac = wingbox::input::read_input(&path).expect("baruna reads").aircraft;
+    let mut g = c.benchmark_group("baruna");
+    g.throughput(Throughput::Elements((ac.stations.len() * 36) as u64));
+    g.bench_function("size", |b| {
+        b.iter(|| {
+            let (_env, cases) = wingbox::commands::load_cases(black_box(&ac)).expect("cases");
+            standard::run(&ac, cases).expect("sizes")
+        })
+    });
+    g.finish();
+}
+
+fn grid(c: &mut Criterion) {
+    let mut g = c.benchmark_group("grid");
+    g.sample_size(20);
+    for n in [40usize, 400, 4000] {
+        for cases in [10usize, 100, 1000] {
+            let (ac, lc) = synthetic(n, cases);
+            g.throughput(Throughput::Elements((n * cases) as u64));
+            g.bench_with_input(BenchmarkId::from_parameter(format!("{n}x{cases}")), &lc, |b, lc| {
+                b.iter_batched(|| lc.clone(), |lc| standard::run(black_box(&ac), lc).expect("sizes"), BatchSize::LargeInput)
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, baruna, grid);
+criterion_main!(benches);

@@ -1,0 +1,50 @@
+//! A plain loop over one pipeline configuration, for profilers (callgrind, `perf stat`):
+//!
+//! ```text
+//! cargo bench --bench profile --no-run
+//! valgrind --tool=callgrind target/release/deps/profile-* baruna 100
+//! valgrind --tool=callgrind target/release/deps/profile-* grid 400 1000 5
+//! ```
+//!
+//! `baruna ITER`: read `aircraft/baruna.xlsx` once, then ITER × (envelope + loads + sizing).
+//! `grid N C ITER`: `rectangular_wing(N)` with C cases (as in `benches/pipeline.rs`).
+
+use std::hint::black_box;
+use std::path::Path;
+
+use wingbox::methods::standard;
+use wingbox::model::{example::rectangular_wing, CaseKind, CasesMode, LoadCase};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).filter(|a| a != "--bench").collect();
+    let num = |i: usize, d: usize| args.get(i).and_then(|s| s.parse().ok()).unwrap_or(d);
+    match args.first().map(String::as_str) {
+        Some("grid") => {
+            let (n, c, iters) = (num(1, 400), num(2, 1000), num(3, 5));
+            let mut ac = rectangular_wing(n);
+            ac.cases_mode = CasesMode::Explicit;
+            let cases: Vec<LoadCase> = (0..c)
+                .map(|i| LoadCase {
+                    id: format!("C{i}"),
+                    mass_case: 0,
+                    n_limit: -1.0 + 4.8 * i as f64 / (c.max(2) - 1) as f64,
+                    v_eas_mps: 60.0 + 100.0 * ((i * 7919) % c) as f64 / c as f64,
+                    altitude_m: 0.0,
+                    kind: CaseKind::Explicit,
+                })
+                .collect();
+            for _ in 0..iters {
+                black_box(standard::run(black_box(&ac), cases.clone()).expect("sizes"));
+            }
+        }
+        _ => {
+            let iters = num(1, 100);
+            let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna.xlsx");
+            let ac = wingbox::input::read_input(&path).expect("baruna reads").aircraft;
+            for _ in 0..iters {
+                let (_env, cases) = wingbox::commands::load_cases(black_box(&ac)).expect("cases");
+                black_box(standard::run(&ac, cases).expect("sizes"));
+            }
+        }
+    }
+}
