@@ -66,10 +66,13 @@ fn box_area_m2(ac: &Aircraft, j: usize, w: f64) -> f64 {
     ac.layout.box_width_m(chord) * depth
 }
 
-/// Segment j split at tank ends: the sub-interval bounds in y.
-fn sub_intervals(ac: &Aircraft, j: usize) -> Vec<f64> {
+/// Segment j split at tank ends: the sub-interval bounds in y, written into `cuts` (cleared
+/// first; a buffer reused over the segments so that the loop does not allocate).
+fn sub_intervals_into(ac: &Aircraft, j: usize, cuts: &mut Vec<f64>) {
     let (y0, y1) = (ac.stations[j].y_m, ac.stations[j + 1].y_m);
-    let mut cuts = vec![y0, y1];
+    cuts.clear();
+    cuts.push(y0);
+    cuts.push(y1);
     for t in &ac.tanks {
         for y in [t.y_start_m, t.y_end_m] {
             if y > y0 && y < y1 {
@@ -77,17 +80,23 @@ fn sub_intervals(ac: &Aircraft, j: usize) -> Vec<f64> {
             }
         }
     }
-    cuts.sort_by(f64::total_cmp);
-    cuts.dedup();
-    cuts
+    // [y0, y1] alone (no tank end inside) is already sorted and distinct
+    if cuts.len() > 2 {
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+    }
 }
 
 /// ∫ b·h dy over each tank [m³] (the box volume inside it).
 pub fn tank_box_volumes_m3(ac: &Aircraft) -> Vec<f64> {
     let mut vol = vec![0.0; ac.tanks.len()];
+    if ac.tanks.is_empty() {
+        return vol;
+    }
+    let mut cuts = Vec::with_capacity(2 + 2 * ac.tanks.len());
     for j in 0..ac.stations.len().saturating_sub(1) {
         let (y0, y1) = (ac.stations[j].y_m, ac.stations[j + 1].y_m);
-        let cuts = sub_intervals(ac, j);
+        sub_intervals_into(ac, j, &mut cuts);
         for s in cuts.windows(2) {
             let mid = 0.5 * (s[0] + s[1]);
             for (t, tank) in ac.tanks.iter().enumerate() {
@@ -105,17 +114,22 @@ pub fn tank_box_volumes_m3(ac: &Aircraft) -> Vec<f64> {
 impl LoadBasis {
     /// Build the basis of mass case `mc` of `ac`.
     pub fn new(ac: &Aircraft, mc: &MassCase) -> LoadBasis {
+        LoadBasis::with_tank_volumes(ac, mc, &tank_box_volumes_m3(ac))
+    }
+
+    /// [`LoadBasis::new`] with the tank box volumes ([`tank_box_volumes_m3`]) already computed,
+    /// so that [`crate::loads::compute`] integrates them once for all mass cases.
+    pub(crate) fn with_tank_volumes(ac: &Aircraft, mc: &MassCase, volumes: &[f64]) -> LoadBasis {
         let st = &ac.stations;
         let n = st.len();
         let layout = &ac.layout;
         let x_ref: Vec<f64> = st.iter().map(|s| s.x_le_m + layout.reference_axis_frac * s.chord_m).collect();
         let box_centroid_frac = 0.5 * (layout.front_spar_frac + layout.rear_spar_frac);
-        let volumes = tank_box_volumes_m3(ac);
         // fuel mass per unit box volume in each tank [kg/m³]
         let fuel_density: Vec<f64> = ac
             .tanks
             .iter()
-            .zip(&volumes)
+            .zip(volumes)
             .zip(&mc.fuel_fill)
             .map(|((t, v), fill)| if *v > 0.0 { t.usable_kg() * fill / v } else { 0.0 })
             .collect();
@@ -130,6 +144,7 @@ impl LoadBasis {
         // point loads per unit n, assigned to the segment whose [y_j, y_j+1) holds them;
         // a load at the tip station belongs to the tip itself
         let carried: Vec<_> = ac.point_masses.iter().filter(|p| p.carried_in(&mc.name)).collect();
+        let mut cuts = Vec::with_capacity(2 + 2 * ac.tanks.len());
         let point_mass_kg = carried.iter().map(|p| p.mass_kg).sum();
 
         // tip station: only point loads exactly at it
@@ -148,7 +163,7 @@ impl LoadBasis {
             let (mut lf, mut lmx, mut lmy) = (0.0, 0.0, 0.0);
             let (mut if_, mut imx, mut imy) = (0.0, 0.0, 0.0);
             let mut cmy = 0.0;
-            let cuts = sub_intervals(ac, j);
+            sub_intervals_into(ac, j, &mut cuts);
             for s in cuts.windows(2) {
                 let mid = 0.5 * (s[0] + s[1]);
                 let fuel_rho: f64 = ac

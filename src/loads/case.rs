@@ -46,6 +46,12 @@ impl SweepTrig {
 }
 
 /// Fill `out` with the ultimate loads of `case` (limit × safety factor), reusing its buffers.
+///
+/// Per station s: V = k·V_lift + n·V_inertia, M_x = k·M_x,lift + n·M_x,inertia,
+/// M_y = k·M_y,lift + n·M_y,inertia + q·M_y,moment with the ultimate multipliers k (lift
+/// scale), n and q (each × safety factor), then M, T = [`resolve`]`(M_x, M_y, Λ_s)`. The loop
+/// runs over slices of one length, so it has no bounds checks and does not allocate once `out`
+/// has the capacity.
 pub fn case_loads_into(ac: &Aircraft, basis: &LoadBasis, trig: &SweepTrig, case: &LoadCase, out: &mut CaseLoads) {
     let n_st = basis.lift.v.len();
     let sf = ac.safety_factor;
@@ -56,19 +62,30 @@ pub fn case_loads_into(ac: &Aircraft, basis: &LoadBasis, trig: &SweepTrig, case:
     out.m_nm.resize(n_st, 0.0);
     out.t_nm.resize(n_st, 0.0);
     let (l, i, c) = (&basis.lift, &basis.inertia, &basis.moment);
+    let (lv, iv) = (&l.v[..n_st], &i.v[..n_st]);
+    let (lmx, imx) = (&l.mx[..n_st], &i.mx[..n_st]);
+    let (lmy, imy, cmy) = (&l.my[..n_st], &i.my[..n_st], &c.my[..n_st]);
+    let (cos, sin) = (&trig.cos[..n_st], &trig.sin[..n_st]);
+    let v_out = &mut out.v_n[..n_st];
     for s in 0..n_st {
-        out.v_n[s] = k * l.v[s] + n * i.v[s];
-        let mx = k * l.mx[s] + n * i.mx[s];
-        let my = k * l.my[s] + n * i.my[s] + q * c.my[s];
-        let (m, t) = resolve(mx, my, trig.cos[s], trig.sin[s]);
-        out.m_nm[s] = m;
-        out.t_nm[s] = t;
+        v_out[s] = k * lv[s] + n * iv[s];
+    }
+    let (m_out, t_out) = (&mut out.m_nm[..n_st], &mut out.t_nm[..n_st]);
+    for s in 0..n_st {
+        let mx = k * lmx[s] + n * imx[s];
+        let my = k * lmy[s] + n * imy[s] + q * cmy[s];
+        let (m, t) = resolve(mx, my, cos[s], sin[s]);
+        m_out[s] = m;
+        t_out[s] = t;
     }
 }
 
 /// The ultimate loads of `case` as a new [`CaseLoads`].
 pub fn case_loads(ac: &Aircraft, basis: &LoadBasis, trig: &SweepTrig, case: &LoadCase) -> CaseLoads {
-    let mut out = CaseLoads::default();
+    // zeroed buffers of the final length (a calloc, not an element-by-element fill), which
+    // `case_loads_into` then overwrites
+    let n_st = basis.lift.v.len();
+    let mut out = CaseLoads { v_n: vec![0.0; n_st], m_nm: vec![0.0; n_st], t_nm: vec![0.0; n_st] };
     case_loads_into(ac, basis, trig, case, &mut out);
     out
 }

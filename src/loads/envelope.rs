@@ -26,21 +26,24 @@ impl Extremes {
     /// Add one case. The extreme values are exact; the case of an extreme changes only when a
     /// later case exceeds it by more than [`TIE_RELATIVE`], so that cases equal to rounding
     /// (e.g. PHAA and PLAA at the same n on an unswept box) keep the first one named.
+    ///
+    /// Written without branches (selects on equal-length slices), so the loop vectorises and
+    /// does not mispredict when the extremes move from case to case; it is the same rule as
+    /// `if v > max { if !(v − max ≤ TIE·|v|) { case_max = case } max = v }` (and likewise for
+    /// the minimum), which the tests compare against.
     #[inline]
     fn update(&mut self, case: usize, values: &[f64]) {
-        for (s, &v) in values.iter().enumerate() {
-            if v > self.max[s] {
-                if !(v - self.max[s] <= TIE_RELATIVE * v.abs()) {
-                    self.max_case[s] = case;
-                }
-                self.max[s] = v;
-            }
-            if v < self.min[s] {
-                if !(self.min[s] - v <= TIE_RELATIVE * v.abs()) {
-                    self.min_case[s] = case;
-                }
-                self.min[s] = v;
-            }
+        for ((&v, hi), c) in values.iter().zip(self.max.iter_mut()).zip(self.max_case.iter_mut()) {
+            let above = v > *hi;
+            let new_case = above & !(v - *hi <= TIE_RELATIVE * v.abs());
+            *c = if new_case { case } else { *c };
+            *hi = if above { v } else { *hi };
+        }
+        for ((&v, lo), c) in values.iter().zip(self.min.iter_mut()).zip(self.min_case.iter_mut()) {
+            let below = v < *lo;
+            let new_case = below & !(*lo - v <= TIE_RELATIVE * v.abs());
+            *c = if new_case { case } else { *c };
+            *lo = if below { v } else { *lo };
         }
     }
     /// Largest |value| at station s and its case.

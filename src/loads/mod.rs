@@ -29,18 +29,19 @@ pub struct SpanLoads {
 
 /// Compute the loads of all `cases` of `ac`.
 pub fn compute(ac: &Aircraft, cases: &[LoadCase]) -> SpanLoads {
-    let bases: Vec<LoadBasis> = ac.mass_cases.iter().map(|mc| LoadBasis::new(ac, mc)).collect();
+    let volumes = basis::tank_box_volumes_m3(ac);
+    let bases: Vec<LoadBasis> = ac.mass_cases.iter().map(|mc| LoadBasis::with_tank_volumes(ac, mc, &volumes)).collect();
     let sweep_rad = sweep::sweep_angles_rad(ac);
     let trig = SweepTrig::new(&sweep_rad);
     let mut envelope = LoadEnvelope::new(ac.stations.len());
-    let loads: Vec<CaseLoads> = cases
-        .iter()
-        .enumerate()
-        .map(|(i, c)| {
-            let l = case_loads(ac, &bases[c.mass_case], &trig, c);
-            envelope.add(i, &l);
-            l
-        })
-        .collect();
+    let mut loads: Vec<CaseLoads> = Vec::with_capacity(cases.len());
+    for (i, c) in cases.iter().enumerate() {
+        let l = case_loads(ac, &bases[c.mass_case], &trig, c);
+        envelope.add(i, &l);
+        loads.push(l);
+    }
     SpanLoads { bases, sweep_rad, cases: loads, envelope }
 }
+
+#[cfg(test)]
+mod identity_tests;

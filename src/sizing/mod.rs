@@ -18,7 +18,7 @@ pub use mass::MassBreakdown;
 use serde::Serialize;
 
 use crate::loads::envelope::TIE_RELATIVE;
-use crate::loads::SpanLoads;
+use crate::loads::{CaseLoads, SpanLoads};
 use crate::model::{Aircraft, BoxSection};
 use covers::{CoverLoads, CoverPanel};
 use mass::StationThickness;
@@ -47,6 +47,16 @@ impl<T> Default for Components<T> {
 }
 
 impl<T> Components<T> {
+    /// Empty component vectors with room for `n` stations.
+    pub fn with_capacity(n: usize) -> Self {
+        Components {
+            skin_upper: Vec::with_capacity(n),
+            skin_lower: Vec::with_capacity(n),
+            web_front: Vec::with_capacity(n),
+            web_rear: Vec::with_capacity(n),
+            rib: Vec::with_capacity(n),
+        }
+    }
     /// (name, values) for each component, in output order.
     pub fn iter(&self) -> [(&'static str, &Vec<T>); 5] {
         [
@@ -104,6 +114,41 @@ fn cover_loads(m_max: f64, max_case: usize, m_min: f64, min_case: usize, sec: &B
     )
 }
 
+/// The design shear flow of the front and rear webs at each station: the largest |q| over
+/// `cases` of [`webs::web_shear_flows_npm`] (V and T of the same case) and the case giving it.
+/// A later case takes the extreme only when it exceeds it by more than [`TIE_RELATIVE`] (the
+/// value itself is exact), as for the load envelope; an unloaded web keeps (0, case 0).
+///
+/// The per-case loop keeps the extremes in flat arrays and updates them with selects instead
+/// of branches over slices of one length (no bounds checks, no allocation), the same rule as
+/// `if q > best { if !(q − best ≤ TIE·q) { case = ci } best = q }`.
+fn web_design_shear_flows(sections: &[BoxSection], cases: &[CaseLoads]) -> (Vec<(f64, usize)>, Vec<(f64, usize)>) {
+    let n = sections.len();
+    let (mut qf_max, mut qf_case) = (vec![0.0f64; n], vec![0usize; n]);
+    let (mut qr_max, mut qr_case) = (vec![0.0f64; n], vec![0usize; n]);
+    for (ci, cl) in cases.iter().enumerate() {
+        let (v, t) = (&cl.v_n[..n], &cl.t_nm[..n]);
+        let (qf_max, qf_case) = (&mut qf_max[..n], &mut qf_case[..n]);
+        let (qr_max, qr_case) = (&mut qr_max[..n], &mut qr_case[..n]);
+        for s in 0..n {
+            let sec = &sections[s];
+            let (qf, qr) = webs::web_shear_flows_npm(v[s], t[s], sec.h_front_m, sec.h_rear_m, sec.enclosed_area_m2);
+            let (qf, qr) = (qf.abs(), qr.abs());
+            let (bf, br) = (qf_max[s], qr_max[s]);
+            let above_f = qf > bf;
+            let new_case_f = above_f & !(qf - bf <= TIE_RELATIVE * qf);
+            qf_case[s] = if new_case_f { ci } else { qf_case[s] };
+            qf_max[s] = if above_f { qf } else { bf };
+            let above_r = qr > br;
+            let new_case_r = above_r & !(qr - br <= TIE_RELATIVE * qr);
+            qr_case[s] = if new_case_r { ci } else { qr_case[s] };
+            qr_max[s] = if above_r { qr } else { br };
+        }
+    }
+    let zip = |m: Vec<f64>, c: Vec<usize>| m.into_iter().zip(c).collect();
+    (zip(qf_max, qf_case), zip(qr_max, qr_case))
+}
+
 /// Size every component at every station from `loads` (ultimate), and check the as-designed
 /// thicknesses where the Stations sheet gives them.
 pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
@@ -119,25 +164,19 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
         skin: &m.skin,
         safety_factor: ac.safety_factor,
     };
-    let mut design_loads = DesignLoads::default();
-    let mut sized = Components::default();
-    let mut design = Components::default();
+    let mut design_loads = DesignLoads {
+        upper: Vec::with_capacity(n),
+        lower: Vec::with_capacity(n),
+        q_front: Vec::with_capacity(n),
+        q_rear: Vec::with_capacity(n),
+        f_crush: Vec::with_capacity(n),
+    };
+    let mut sized = Components::with_capacity(n);
+    let mut design = Components::with_capacity(n);
     let mut warnings = Vec::new();
 
     // web shear flows: the largest |q| of each web over all cases (same-case V and T)
-    let mut q_front = vec![(0.0f64, 0usize); n];
-    let mut q_rear = vec![(0.0f64, 0usize); n];
-    for (ci, cl) in loads.cases.iter().enumerate() {
-        for (s, sec) in sections.iter().enumerate() {
-            let (qf, qr) = webs::web_shear_flows_npm(cl.v_n[s], cl.t_nm[s], sec.h_front_m, sec.h_rear_m, sec.enclosed_area_m2);
-            for (q, best) in [(qf.abs(), &mut q_front[s]), (qr.abs(), &mut q_rear[s])] {
-                if q > best.0 {
-                    let case = if q - best.0 <= TIE_RELATIVE * q { best.1 } else { ci };
-                    *best = (q, case);
-                }
-            }
-        }
-    }
+    let (q_front, q_rear) = web_design_shear_flows(&sections, &loads.cases);
 
     for (s, (sec, st)) in sections.iter().zip(&ac.stations).enumerate() {
         let (up, lo) = cover_loads(env.m.max[s], env.m.max_case[s], env.m.min[s], env.m.min_case[s], sec);
@@ -225,3 +264,6 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
     let design_mass = design_thickness.map(|t| mass::mass_breakdown(ac, &sections, &t));
     Sizing { sections, loads: design_loads, sized, design, mass, design_mass, warnings }
 }
+
+#[cfg(test)]
+mod identity_tests;
