@@ -62,6 +62,34 @@ pub enum Command {
         #[arg(short, long)]
         quiet: bool,
     },
+    /// Size the full factorial of varied Aircraft parameters, one row per variant (CSV or xlsx).
+    ///
+    /// Each --vary is KEY[unit]=start:stop:step (stop included) or KEY[unit]=v1,v2,… (materials
+    /// by name); the first --vary varies slowest. Values are SI unless a unit is given, e.g.
+    /// rib_pitch[mm]=400:800:100.
+    Sweep {
+        /// Aircraft workbook or folder of CSV files (not with --merge).
+        #[arg(required_unless_present = "merge")]
+        input: Option<PathBuf>,
+        /// A varied parameter: KEY[unit]=start:stop:step or KEY[unit]=v1,v2,… (repeatable).
+        #[arg(long = "vary", value_name = "KEY=VALUES", required_unless_present = "merge")]
+        vary: Vec<String>,
+        /// Output .csv (streamed) or .xlsx (at most 10⁶ rows, with a chart) (default outputs/<stem>-sweep.csv).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+        /// Worker threads (default: every core).
+        #[arg(long, value_name = "N")]
+        threads: Option<usize>,
+        /// Size only variants K, K+N, K+2N, … (0-based), e.g. for cluster array jobs.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+        /// Join the CSV files of the shards of one sweep in variant order (with -o OUT.csv).
+        #[arg(long, num_args = 1.., value_name = "CSV", conflicts_with_all = ["input", "vary", "shard", "threads"])]
+        merge: Vec<PathBuf>,
+        /// No progress bar and no summary.
+        #[arg(short, long)]
+        quiet: bool,
+    },
     /// Read and check an input without sizing.
     Validate {
         /// Aircraft workbook or CSV folder.

@@ -25,5 +25,6 @@ pub mod methods;
 pub mod model;
 pub mod report;
 pub mod sizing;
+pub mod sweep;
 
 pub use error::{Error, InputError, Location, Result};

@@ -3,6 +3,7 @@
 pub mod convert;
 pub mod init;
 pub mod size;
+pub mod sweep;
 pub mod validate;
 pub mod vn;
 
@@ -37,6 +38,7 @@ pub fn run(cli: Cli) -> Result<i32> {
             check_design,
             quiet,
         }),
+        Command::Sweep { input, vary, output, threads, shard, merge, quiet } => sweep::run(sweep::SweepOptions { input, vary, output, threads, shard, merge, quiet }),
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),
         Command::Convert { input, output } => convert::run(&input, &output),

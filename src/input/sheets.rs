@@ -68,6 +68,20 @@ impl SheetSet {
         self.sheets.iter().map(|s| (s.name.as_str(), s.first_row, s.first_col, s.grid.as_slice()))
     }
 
+    /// Replace the cells of sheet `name` (case-insensitive), keeping its file and its origin
+    /// (first row and column), so that locations in messages stay those of the input. Returns
+    /// false, changing nothing, when there is no such sheet. `wingbox sweep` varies `Aircraft`
+    /// parameters this way and rebuilds the model with [`crate::input::aircraft::build_aircraft`].
+    pub fn replace_grid(&mut self, name: &str, grid: Vec<Vec<Cell>>) -> bool {
+        match self.sheets.iter_mut().find(|s| s.name.eq_ignore_ascii_case(name)) {
+            Some(s) => {
+                s.grid = grid;
+                true
+            }
+            None => false,
+        }
+    }
+
     /// Build a set from in-memory grids (tests, importers).
     pub fn from_grids(display_name: &str, sheets: Vec<(String, Vec<Vec<Cell>>)>) -> SheetSet {
         SheetSet {

@@ -5,7 +5,7 @@ use super::*;
 use crate::loads::CaseLoads;
 
 /// The original loop, verbatim: cases outer, stations inner, branches.
-fn reference_web_flows(sections: &[BoxSection], cases: &[CaseLoads]) -> (Vec<(f64, usize)>, Vec<(f64, usize)>) {
+fn reference_web_flows(sections: &[BoxSection], cases: &[CaseLoads]) -> (WebFlows, WebFlows) {
     let n = sections.len();
     let mut q_front = vec![(0.0f64, 0usize); n];
     let mut q_rear = vec![(0.0f64, 0usize); n];

@@ -114,6 +114,9 @@ fn cover_loads(m_max: f64, max_case: usize, m_min: f64, min_case: usize, sec: &B
     )
 }
 
+/// Per station, a web's design |q| [N/m] and the index of its case.
+type WebFlows = Vec<(f64, usize)>;
+
 /// The design shear flow of the front and rear webs at each station: the largest |q| over
 /// `cases` of [`webs::web_shear_flows_npm`] (V and T of the same case) and the case giving it.
 /// A later case takes the extreme only when it exceeds it by more than [`TIE_RELATIVE`] (the
@@ -122,7 +125,7 @@ fn cover_loads(m_max: f64, max_case: usize, m_min: f64, min_case: usize, sec: &B
 /// The per-case loop keeps the extremes in flat arrays and updates them with selects instead
 /// of branches over slices of one length (no bounds checks, no allocation), the same rule as
 /// `if q > best { if !(q − best ≤ TIE·q) { case = ci } best = q }`.
-fn web_design_shear_flows(sections: &[BoxSection], cases: &[CaseLoads]) -> (Vec<(f64, usize)>, Vec<(f64, usize)>) {
+fn web_design_shear_flows(sections: &[BoxSection], cases: &[CaseLoads]) -> (WebFlows, WebFlows) {
     let n = sections.len();
     let (mut qf_max, mut qf_case) = (vec![0.0f64; n], vec![0usize; n]);
     let (mut qr_max, mut qr_case) = (vec![0.0f64; n], vec![0usize; n]);

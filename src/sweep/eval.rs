@@ -1,0 +1,483 @@
+//! One variant of a sweep: the input with the varied `Aircraft` parameters, its loads and its
+//! sizing, reduced to a row (masses and the smallest margin, or the error).
+//!
+//! Every variant gives what `wingbox size` gives on a workbook whose `Aircraft` sheet holds the
+//! variant's values: the parameters are written into the sheet's cells and the model is built
+//! by the same reader ([`build_aircraft`]), so the checks, units, defaults and error messages are
+//! the reader's. Three shortcuts keep large sweeps cheap without changing a bit of the results:
+//!
+//! * parameters that only the sizing reads ([`Class::Sizing`]: pitches, stringer area, buckling
+//!   coefficients, minimum gauges, materials) and `safety_factor` ([`Class::Loads`]) are set in
+//!   a copy of an already built model. Each of their values is checked once, up front, by a
+//!   build with only that value changed, and the field it sets is taken from that build; a
+//!   test checks that the result equals a full build with every value changed;
+//! * the envelope and loads depend only on the [`Class::Rebuild`] and [`Class::Loads`] values, so
+//!   variants that share them share one [`LoadsEntry`] (the driver computes it once per chunk);
+//! * a variant whose parameters are invalid is rebuilt in full only to report the reader's own
+//!   message, naming the cell.
+
+use crate::input::aircraft::build_aircraft;
+use crate::input::table::{normalise_key, split_header, Cell};
+use crate::input::SheetSet;
+use crate::loads::SpanLoads;
+use crate::methods::standard;
+use crate::model::{Aircraft, LoadCase, Material, MethodKind};
+use crate::sizing::{self, Criterion, Sizing};
+use crate::sweep::spec::{SweepSpec, VaryValue};
+use crate::sweep::SweepError;
+
+/// How a varied parameter enters the analysis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Class {
+    /// Read by the model builder together with other values (geometry, masses, speeds, spar
+    /// positions, …): each combination is built from the sheet.
+    Rebuild,
+    /// A single model field that the loads read (`safety_factor`).
+    Loads,
+    /// A single model field that only the sizing reads.
+    Sizing,
+}
+
+/// The class of parameter `key`.
+pub fn class_of(key: &str) -> Class {
+    match key {
+        "stringer_pitch" | "stringer_area" | "rib_pitch" | "web_stiffener_pitch" | "k_skin" | "k_web" | "k_rib"
+        | "min_gauge_skin" | "min_gauge_web" | "min_gauge_rib" | "skin_material" | "spar_material" | "rib_material"
+        | "stringer_material" => Class::Sizing,
+        "safety_factor" => Class::Loads,
+        _ => Class::Rebuild,
+    }
+}
+
+/// The model field a [`Class::Loads`] or [`Class::Sizing`] parameter sets.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Field {
+    /// A number [SI].
+    Number(f64),
+    /// An optional number [SI].
+    Optional(Option<f64>),
+    /// A material.
+    Material(Material),
+}
+
+/// The field `key` of `ac`.
+fn extract(key: &str, ac: &Aircraft) -> Field {
+    let (s, g, b, m) = (&ac.stiffening, &ac.min_gauge, &ac.buckling, &ac.materials);
+    match key {
+        "stringer_pitch" => Field::Number(s.stringer_pitch_m),
+        "stringer_area" => Field::Number(s.stringer_area_m2),
+        "rib_pitch" => Field::Number(s.rib_pitch_m),
+        "web_stiffener_pitch" => Field::Optional(s.web_stiffener_pitch_m),
+        "k_skin" => Field::Number(b.k_skin),
+        "k_web" => Field::Number(b.k_web),
+        "k_rib" => Field::Number(b.k_rib),
+        "min_gauge_skin" => Field::Number(g.skin_m),
+        "min_gauge_web" => Field::Number(g.web_m),
+        "min_gauge_rib" => Field::Number(g.rib_m),
+        "skin_material" => Field::Material(m.skin.clone()),
+        "spar_material" => Field::Material(m.spar.clone()),
+        "rib_material" => Field::Material(m.rib.clone()),
+        "stringer_material" => Field::Material(m.stringer.clone()),
+        "safety_factor" => Field::Number(ac.safety_factor),
+        _ => unreachable!("{key} is not a single-field parameter"),
+    }
+}
+
+/// Set the field `key` of `ac`.
+fn apply(key: &str, field: &Field, ac: &mut Aircraft) {
+    let num = |f: &Field| match f {
+        Field::Number(v) => *v,
+        _ => f64::NAN,
+    };
+    let mat = |f: &Field| match f {
+        Field::Material(m) => m.clone(),
+        _ => unreachable!("material field"),
+    };
+    match key {
+        "stringer_pitch" => ac.stiffening.stringer_pitch_m = num(field),
+        "stringer_area" => ac.stiffening.stringer_area_m2 = num(field),
+        "rib_pitch" => ac.stiffening.rib_pitch_m = num(field),
+        "web_stiffener_pitch" => {
+            if let Field::Optional(v) = field {
+                ac.stiffening.web_stiffener_pitch_m = *v;
+            }
+        }
+        "k_skin" => ac.buckling.k_skin = num(field),
+        "k_web" => ac.buckling.k_web = num(field),
+        "k_rib" => ac.buckling.k_rib = num(field),
+        "min_gauge_skin" => ac.min_gauge.skin_m = num(field),
+        "min_gauge_web" => ac.min_gauge.web_m = num(field),
+        "min_gauge_rib" => ac.min_gauge.rib_m = num(field),
+        "skin_material" => ac.materials.skin = mat(field),
+        "spar_material" => ac.materials.spar = mat(field),
+        "rib_material" => ac.materials.rib = mat(field),
+        "stringer_material" => ac.materials.stringer = mat(field),
+        "safety_factor" => ac.safety_factor = num(field),
+        _ => unreachable!("{key} is not a single-field parameter"),
+    }
+}
+
+/// The `Aircraft` sheet as cells, with where each varied parameter's value goes.
+#[derive(Debug, Clone)]
+struct ParameterSheet {
+    /// Sheet name as in the input.
+    name: String,
+    grid: Vec<Vec<Cell>>,
+    parameter_col: usize,
+    value_col: usize,
+    unit_col: Option<usize>,
+    /// Row of each varied parameter (None: not in the sheet, a row is added).
+    rows: Vec<Option<usize>>,
+    /// Where added rows go: after the last row of the table.
+    insert_at: usize,
+}
+
+impl ParameterSheet {
+    fn find(sheets: &SheetSet, spec: &SweepSpec) -> Result<ParameterSheet, SweepError> {
+        let (name, grid) = sheets
+            .raw()
+            .find(|(n, ..)| n.eq_ignore_ascii_case("Aircraft"))
+            .map(|(n, _, _, g)| (n.to_string(), g.to_vec()))
+            .ok_or_else(|| SweepError::Input(format!("{}: missing sheet 'Aircraft'", sheets.display_name)))?;
+        let blank = |r: &Vec<Cell>| r.iter().all(Cell::is_blank);
+        let header = grid.iter().position(|r| !blank(r)).ok_or_else(|| SweepError::Input("the Aircraft sheet is empty".into()))?;
+        let col = |key: &str| {
+            grid[header].iter().position(|c| c.as_text().is_some_and(|t| split_header(&t).0 == key))
+        };
+        let (Some(parameter_col), Some(value_col)) = (col("parameter"), col("value")) else {
+            return Err(SweepError::Input("the Aircraft sheet needs 'parameter' and 'value' columns".into()));
+        };
+        let unit_col = col("unit");
+        let mut end = header + 1;
+        while end < grid.len() && !blank(&grid[end]) {
+            end += 1;
+        }
+        let rows = spec
+            .varies
+            .iter()
+            .map(|v| {
+                (header + 1..end).find(|&r| {
+                    grid[r].get(parameter_col).and_then(Cell::as_text).is_some_and(|t| normalise_key(&t).replace(' ', "_") == v.key)
+                })
+            })
+            .collect();
+        Ok(ParameterSheet { name, grid, parameter_col, value_col, unit_col, rows, insert_at: end })
+    }
+
+    /// The sheet cells with values `(vary index, value index)` written in (SI, unit cleared).
+    fn with_values(&self, spec: &SweepSpec, values: &[(usize, u64)]) -> Vec<Vec<Cell>> {
+        let mut grid = self.grid.clone();
+        let width = self.parameter_col.max(self.value_col).max(self.unit_col.unwrap_or(0)) + 1;
+        let mut added = Vec::new();
+        for &(v, k) in values {
+            let vary = &spec.varies[v];
+            let cell = match vary.value(k) {
+                VaryValue::Number(_) => Cell::Number(vary.si_value(k).unwrap_or(f64::NAN)),
+                VaryValue::Name(n) => Cell::Text(n.to_string()),
+            };
+            let row: &mut Vec<Cell> = match self.rows[v] {
+                Some(r) => &mut grid[r],
+                None => {
+                    let mut r = vec![Cell::Empty; width];
+                    r[self.parameter_col] = Cell::Text(vary.key.to_string());
+                    added.push(r);
+                    added.last_mut().expect("just pushed")
+                }
+            };
+            if row.len() < width {
+                row.resize(width, Cell::Empty);
+            }
+            row[self.value_col] = cell;
+            if let Some(u) = self.unit_col {
+                row[u] = Cell::Empty;
+            }
+        }
+        for (i, r) in added.into_iter().enumerate() {
+            grid.insert(self.insert_at + i, r);
+        }
+        grid
+    }
+}
+
+/// The loads shared by the variants with the same [`Class::Rebuild`] and [`Class::Loads`]
+/// values: the model as the loads see it, the cases and the loads of every case.
+#[derive(Debug, Clone)]
+pub struct LoadsEntry {
+    /// The model with the rebuild and loads values (sizing values as in the input).
+    pub aircraft: Aircraft,
+    /// The load cases.
+    pub cases: Vec<LoadCase>,
+    /// Loads of every case and their envelope.
+    pub loads: SpanLoads,
+}
+
+/// Why a [`LoadsEntry`] could not be made.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EntryError {
+    /// A varied value is invalid (the row reports the reader's message).
+    InvalidValue,
+    /// The envelope or the loads failed (the message of `wingbox size`).
+    Analysis(String),
+}
+
+/// The smallest margin of a sized variant and where it is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MinMargin {
+    /// MS = allowable/applied − 1.
+    pub value: f64,
+    /// Its criterion.
+    pub criterion: Criterion,
+    /// Its load case id (None for criteria without a case).
+    pub case: Option<String>,
+    /// Its component (`skin_upper`, `skin_lower`, `web_front`, `web_rear`, `rib`).
+    pub component: &'static str,
+    /// Its station [m].
+    pub y_m: f64,
+}
+
+/// What one sized variant gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    /// Half-wing upper cover, skin and stringers [kg].
+    pub upper_cover_kg: f64,
+    /// Half-wing lower cover [kg].
+    pub lower_cover_kg: f64,
+    /// Half-wing spar webs [kg].
+    pub webs_kg: f64,
+    /// Half-wing ribs [kg].
+    pub ribs_kg: f64,
+    /// Half-wing box [kg].
+    pub half_wing_kg: f64,
+    /// Both wings [kg].
+    pub wing_kg: f64,
+    /// Smallest margin over every component, station and criterion (None: nothing loaded).
+    pub min_margin: Option<MinMargin>,
+}
+
+impl Outcome {
+    /// From a sizing: the mass breakdown and the first smallest margin (components in output
+    /// order, stations root to tip), as the summary of `wingbox size` reports per component.
+    pub fn of(ac: &Aircraft, cases: &[LoadCase], sizing: &Sizing) -> Outcome {
+        let mut min: Option<MinMargin> = None;
+        for (component, comp) in sizing.sized.iter() {
+            for (r, st) in comp.iter().zip(&ac.stations) {
+                if let Some((m, criterion, case)) = r.min_margin() {
+                    if min.as_ref().is_none_or(|b| m.total_cmp(&b.value).is_lt()) {
+                        min = Some(MinMargin {
+                            value: m,
+                            criterion,
+                            case: case.map(|c| cases[c].id.clone()),
+                            component,
+                            y_m: st.y_m,
+                        });
+                    }
+                }
+            }
+        }
+        let m = &sizing.mass;
+        Outcome {
+            upper_cover_kg: m.upper_cover_kg,
+            lower_cover_kg: m.lower_cover_kg,
+            webs_kg: m.webs_kg,
+            ribs_kg: m.ribs_kg,
+            half_wing_kg: m.half_wing_kg,
+            wing_kg: m.wing_kg,
+            min_margin: min,
+        }
+    }
+
+    /// Every margin ≥ 0 to rounding (≥ [`FEASIBLE_MS`]), or nothing loaded.
+    pub fn feasible(&self) -> bool {
+        self.min_margin.as_ref().is_none_or(|m| m.value >= FEASIBLE_MS)
+    }
+}
+
+/// Smallest margin that counts as ≥ 0: a thickness sized exactly to a criterion has MS = 0 to
+/// a few units in the last place (e.g. −1.1e−16), which is not a negative margin.
+pub const FEASIBLE_MS: f64 = -1e-9;
+
+/// One row of a sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Variant index (0-based, factorial order).
+    pub variant: u64,
+    /// The result, or the error that keeps the variant from being sized.
+    pub result: Result<Outcome, String>,
+}
+
+/// A prepared sweep: the input, its model, and every value of the single-field parameters
+/// checked.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    /// What is varied.
+    pub spec: SweepSpec,
+    sheets: SheetSet,
+    stem: String,
+    sheet: ParameterSheet,
+    /// The model of the input as read.
+    pub base: Aircraft,
+    /// Class of each varied parameter.
+    pub classes: Vec<Class>,
+    /// For single-field parameters, the field each value sets (or the reader's error).
+    fields: Vec<Vec<Result<Field, String>>>,
+}
+
+impl Evaluator {
+    /// Prepare a sweep of `spec` over the input `sheets` (aircraft name default `stem`). The
+    /// input itself must read (as for `wingbox size`); a material name that no build accepts
+    /// is refused here. Checking the values builds the model once per value of each
+    /// single-field parameter, in parallel on the current rayon pool.
+    pub fn new(spec: SweepSpec, sheets: SheetSet, stem: &str) -> Result<Evaluator, SweepError> {
+        use rayon::prelude::*;
+        let base = build_aircraft(&sheets, stem).map_err(|e| SweepError::Input(e.to_string()))?;
+        if base.method == MethodKind::BarunaThesis {
+            return Err(SweepError::Usage("method baruna-thesis is not available in this build yet: sweep sizes with method standard".into()));
+        }
+        let sheet = ParameterSheet::find(&sheets, &spec)?;
+        let classes: Vec<Class> = spec.varies.iter().map(|v| class_of(v.key)).collect();
+        let mut ev = Evaluator { spec, sheets, stem: stem.to_string(), sheet, base, classes, fields: vec![] };
+        let jobs: Vec<(usize, u64)> = (0..ev.spec.varies.len())
+            .filter(|&v| ev.classes[v] != Class::Rebuild)
+            .flat_map(|v| (0..ev.spec.varies[v].len()).map(move |k| (v, k)))
+            .collect();
+        let checked: Vec<Result<Field, String>> = jobs
+            .par_iter()
+            .map(|&(v, k)| ev.build(&[(v, k)]).map(|ac| extract(ev.spec.varies[v].key, &ac)))
+            .collect();
+        ev.fields = ev.spec.varies.iter().map(|_| Vec::new()).collect();
+        for (&(v, _), f) in jobs.iter().zip(checked) {
+            if ev.spec.varies[v].kind == crate::sweep::spec::KeyKind::Material {
+                if let Err(e) = &f {
+                    return Err(SweepError::UnknownMaterial(e.clone()));
+                }
+            }
+            ev.fields[v].push(f);
+        }
+        Ok(ev)
+    }
+
+    /// The model of the input with the values `(vary index, value index)`, built by the reader.
+    pub fn build(&self, values: &[(usize, u64)]) -> Result<Aircraft, String> {
+        let mut sheets = self.sheets.clone();
+        sheets.replace_grid(&self.sheet.name, self.sheet.with_values(&self.spec, values));
+        build_aircraft(&sheets, &self.stem).map_err(|e| e.to_string())
+    }
+
+    /// Mixed-radix id of the values of the parameters of the given classes in `digits`.
+    fn id_of(&self, digits: &[u64], classes: &[Class]) -> u64 {
+        let mut id = 0u64;
+        for (v, vary) in self.spec.varies.iter().enumerate() {
+            if classes.contains(&self.classes[v]) {
+                id = id * vary.len() + digits[v];
+            }
+        }
+        id
+    }
+
+    /// Id of the model built from the sheet ([`Class::Rebuild`] values).
+    pub fn structure_id(&self, digits: &[u64]) -> u64 {
+        self.id_of(digits, &[Class::Rebuild])
+    }
+
+    /// Id of the [`LoadsEntry`] ([`Class::Rebuild`] and [`Class::Loads`] values).
+    pub fn loads_id(&self, digits: &[u64]) -> u64 {
+        self.id_of(digits, &[Class::Rebuild, Class::Loads])
+    }
+
+    /// The model with the [`Class::Rebuild`] values of `digits` (the input's when none vary).
+    pub fn structure(&self, digits: &[u64]) -> Result<Aircraft, String> {
+        let values: Vec<(usize, u64)> =
+            (0..digits.len()).filter(|&v| self.classes[v] == Class::Rebuild).map(|v| (v, digits[v])).collect();
+        if values.is_empty() {
+            Ok(self.base.clone())
+        } else {
+            self.build(&values)
+        }
+    }
+
+    /// The loads of the variants sharing the rebuild and loads values of `digits`, from their
+    /// model `structure` (as [`Evaluator::structure`] gives it).
+    pub fn loads_entry(&self, structure: &Result<Aircraft, String>, digits: &[u64]) -> Result<LoadsEntry, EntryError> {
+        let mut ac = structure.as_ref().map_err(|_| EntryError::InvalidValue)?.clone();
+        for (v, vary) in self.spec.varies.iter().enumerate() {
+            if self.classes[v] == Class::Loads {
+                match &self.fields[v][digits[v] as usize] {
+                    Ok(f) => apply(vary.key, f, &mut ac),
+                    Err(_) => return Err(EntryError::InvalidValue),
+                }
+            }
+        }
+        let (_env, cases) = crate::commands::load_cases(&ac).map_err(|e| EntryError::Analysis(e.to_string()))?;
+        let r = standard::run(&ac, cases).map_err(|e| EntryError::Analysis(e.to_string()))?;
+        Ok(LoadsEntry { aircraft: ac, cases: r.cases, loads: r.loads })
+    }
+
+    /// Size variant `variant` (value indices `digits`) with the loads `entry` of its loads id.
+    pub fn row(&self, variant: u64, digits: &[u64], entry: &Result<LoadsEntry, EntryError>) -> Row {
+        let result = match entry {
+            Err(EntryError::Analysis(m)) => Err(m.clone()),
+            Err(EntryError::InvalidValue) => Err(self.invalid_message(digits)),
+            Ok(e) => self.size_with(digits, e),
+        };
+        Row { variant, result }
+    }
+
+    fn size_with(&self, digits: &[u64], e: &LoadsEntry) -> Result<Outcome, String> {
+        let mut ac = e.aircraft.clone();
+        for (v, vary) in self.spec.varies.iter().enumerate() {
+            if self.classes[v] == Class::Sizing {
+                match &self.fields[v][digits[v] as usize] {
+                    Ok(f) => apply(vary.key, f, &mut ac),
+                    Err(_) => return Err(self.invalid_message(digits)),
+                }
+            }
+        }
+        let sizing = sizing::size(&ac, &e.loads);
+        Ok(Outcome::of(&ac, &e.cases, &sizing))
+    }
+
+    /// The reader's message for the variant's values, from a build with all of them.
+    fn invalid_message(&self, digits: &[u64]) -> String {
+        let all: Vec<(usize, u64)> = digits.iter().copied().enumerate().collect();
+        match self.build(&all) {
+            Err(m) => m,
+            // a value refused alone but accepted with the others: report the first refusal
+            Ok(_) => (0..digits.len())
+                .find_map(|v| self.fields.get(v).and_then(|f| f.get(digits[v] as usize)).and_then(|r| r.as_ref().err()).cloned())
+                .unwrap_or_else(|| "invalid parameter values".into()),
+        }
+    }
+
+    /// Variant `variant` the long way, as `wingbox size` on a sheet with all its values:
+    /// build, cases, method `standard` (for tests of the shortcuts).
+    pub fn row_without_shortcuts(&self, variant: u64) -> Row {
+        let digits = self.spec.digits(variant);
+        let all: Vec<(usize, u64)> = digits.iter().copied().enumerate().collect();
+        let result = self.build(&all).and_then(|ac| {
+            let (_env, cases) = crate::commands::load_cases(&ac).map_err(|e| e.to_string())?;
+            let r = standard::run(&ac, cases).map_err(|e| e.to_string())?;
+            Ok(Outcome::of(&ac, &r.cases, &r.sizing))
+        });
+        Row { variant, result }
+    }
+
+    /// Variant `variant` with the shortcuts, on its own (no sharing between variants).
+    pub fn row_alone(&self, variant: u64) -> Row {
+        let digits = self.spec.digits(variant);
+        let entry = self.loads_entry(&self.structure(&digits), &digits);
+        self.row(variant, &digits, &entry)
+    }
+
+    /// The model of variant `variant` as the shortcuts make it (for tests against
+    /// [`Evaluator::build`] with every value).
+    pub fn aircraft_with_shortcuts(&self, variant: u64) -> Result<Aircraft, String> {
+        let digits = self.spec.digits(variant);
+        let mut ac = self.structure(&digits)?;
+        for (v, vary) in self.spec.varies.iter().enumerate() {
+            if self.classes[v] != Class::Rebuild {
+                apply(vary.key, self.fields[v][digits[v] as usize].as_ref().map_err(|e| e.clone())?, &mut ac);
+            }
+        }
+        Ok(ac)
+    }
+}

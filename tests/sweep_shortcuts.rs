@@ -1,0 +1,88 @@
+//! The sweep's shortcuts change no bit: for every parameter that is set in a copy of the model
+//! instead of rebuilding it from the sheet, together with a rebuilt one, the model, the row of
+//! a variant on its own, and the row of a chunked parallel run equal those of a full rebuild
+//! followed by method `standard` (what `wingbox size` does), errors included.
+
+use std::path::Path;
+
+use wingbox::sweep::{self, Evaluator, Row, RowSink, Shard, SweepError, SweepSpec, Vary};
+
+struct Collect(Vec<Row>);
+impl RowSink for Collect {
+    fn row(&mut self, _: &Evaluator, row: &Row) -> Result<(), SweepError> {
+        self.0.push(row.clone());
+        Ok(())
+    }
+}
+
+fn evaluator(varies: &[&str]) -> Evaluator {
+    let input = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna.xlsx");
+    let sheets = wingbox::input::sheets::read_sheets(&input).unwrap();
+    let spec = SweepSpec::new(varies.iter().map(|v| Vary::parse(v).unwrap()).collect(), false).unwrap();
+    Evaluator::new(spec, sheets, "baruna").unwrap()
+}
+
+#[test]
+fn every_single_field_parameter_matches_a_full_rebuild() {
+    let keys = [
+        "stringer_pitch[mm]=140,160",
+        "stringer_area[mm2]=0,80",
+        "rib_pitch[mm]=500,0",
+        "web_stiffener_pitch[mm]=500,800",
+        "k_skin=3.62,4",
+        "k_web=4.83,5.35",
+        "k_rib=3.62,-1",
+        "min_gauge_skin[mm]=1,2",
+        "min_gauge_web[mm]=0.8,1.5",
+        "min_gauge_rib[mm]=0.8,1.5",
+        "skin_material=AL2024-T3,AL7075-T6",
+        "spar_material=AL7075-T6,Ti-6Al-4V",
+        "rib_material=AL7075-T6,AL2024-T3",
+        "stringer_material=AL2024-T3,Ti-6Al-4V",
+        "safety_factor=1.8,0.5",
+    ];
+    for key in keys {
+        // with a rebuilt parameter (the rear spar moves the box and the depths) around it
+        let ev = if key.starts_with("safety_factor") {
+            evaluator(&["rear_spar=0.6,0.65", key])
+        } else {
+            evaluator(&["rear_spar=0.6,0.65", key, "safety_factor=1.5,1.7"])
+        };
+        let mut run_rows = Collect(Vec::new());
+        sweep::run(&ev, Shard::all(), &mut run_rows, &mut |_| {}).unwrap();
+        assert_eq!(run_rows.0.len() as u64, ev.spec.total);
+        for i in 0..ev.spec.total {
+            let all: Vec<(usize, u64)> = ev.spec.digits(i).into_iter().enumerate().collect();
+            let full = ev.build(&all);
+            match (&full, ev.aircraft_with_shortcuts(i)) {
+                (Ok(a), Ok(b)) => assert!(*a == b, "{key}: variant {i}: the model differs from a full rebuild"),
+                (Err(_), Err(_)) => {}
+                (a, b) => panic!("{key}: variant {i}: full rebuild {:?} but shortcut {:?}", a.is_ok(), b.is_ok()),
+            }
+            let reference = ev.row_without_shortcuts(i);
+            assert_eq!(ev.row_alone(i), reference, "{key}: variant {i}");
+            assert_eq!(run_rows.0[i as usize], reference, "{key}: variant {i} in a run");
+            if let Err(e) = &reference.result {
+                assert!(e.contains("Aircraft!"), "{key}: {e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn rows_do_not_depend_on_chunks_or_threads() {
+    let ev = evaluator(&["front_spar=0.18,0.2", "rib_pitch[mm]=400:800:1", "skin_material=AL2024-T3,AL7075-T6"]);
+    assert!(ev.spec.total > 1024);
+    let run_on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let mut rows = Collect(Vec::new());
+        pool.install(|| sweep::run(&ev, Shard::all(), &mut rows, &mut |_| {})).unwrap();
+        rows.0
+    };
+    let one = run_on(1);
+    assert_eq!(one, run_on(2));
+    assert_eq!(one, run_on(3));
+    for i in [0u64, 1, 801, 1023, 1024, 1603] {
+        assert_eq!(one[i as usize], ev.row_without_shortcuts(i), "variant {i}");
+    }
+}
