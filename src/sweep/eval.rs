@@ -21,7 +21,7 @@ use crate::input::table::{normalise_key, split_header, Cell};
 use crate::input::SheetSet;
 use crate::loads::SpanLoads;
 use crate::methods::standard;
-use crate::model::{Aircraft, LoadCase, Material, MethodKind};
+use crate::model::{Aircraft, DesignThickness, LoadCase, Material, MethodKind};
 use crate::sizing::{self, Criterion, Sizing};
 use crate::sweep::spec::{SweepSpec, VaryValue};
 use crate::sweep::SweepError;
@@ -431,6 +431,11 @@ impl Evaluator {
                     Err(_) => return Err(self.invalid_message(digits)),
                 }
             }
+        }
+        // a row reports the sized box: the checks of the as-designed thicknesses (which change
+        // no sized thickness, mass or margin of it) are not worth their quarter of the time
+        for st in ac.stations.iter_mut() {
+            st.design = DesignThickness::default();
         }
         let sizing = sizing::size(&ac, &e.loads);
         Ok(Outcome::of(&ac, &e.cases, &sizing))
