@@ -47,16 +47,6 @@ impl<T> Default for Components<T> {
 }
 
 impl<T> Components<T> {
-    /// Empty component vectors with room for `n` stations.
-    pub fn with_capacity(n: usize) -> Self {
-        Components {
-            skin_upper: Vec::with_capacity(n),
-            skin_lower: Vec::with_capacity(n),
-            web_front: Vec::with_capacity(n),
-            web_rear: Vec::with_capacity(n),
-            rib: Vec::with_capacity(n),
-        }
-    }
     /// (name, values) for each component, in output order.
     pub fn iter(&self) -> [(&'static str, &Vec<T>); 5] {
         [
@@ -167,15 +157,12 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
         skin: &m.skin,
         safety_factor: ac.safety_factor,
     };
-    let mut design_loads = DesignLoads {
-        upper: Vec::with_capacity(n),
-        lower: Vec::with_capacity(n),
-        q_front: Vec::with_capacity(n),
-        q_rear: Vec::with_capacity(n),
-        f_crush: Vec::with_capacity(n),
-    };
-    let mut sized = Components::with_capacity(n);
-    let mut design = Components::with_capacity(n);
+    // (no `with_capacity` here: reserving these vectors up front moves them below the case
+    // loads on the heap, so that glibc returns the case loads to the OS at every free and the
+    // next sizing page-faults them in again — 7× the page faults at 4000 stations × 1000 cases)
+    let mut design_loads = DesignLoads::default();
+    let mut sized = Components::default();
+    let mut design = Components::default();
     let mut warnings = Vec::new();
 
     // web shear flows: the largest |q| of each web over all cases (same-case V and T)
