@@ -107,29 +107,42 @@ struct Shared {
 
 /// Size the variants of `shard`, in chunks of [`CHUNK`] on the current rayon pool, handing
 /// each row to `sink` in variant order and calling `progress(rows done)` after each chunk.
+///
+/// While one chunk is sized, the rows of the previous one are written (`rayon::join`), so the
+/// serial writing overlaps the parallel sizing; at most two chunks of rows exist at a time.
 pub fn run(
     eval: &Evaluator,
     shard: Shard,
-    sink: &mut dyn RowSink,
-    progress: &mut dyn FnMut(u64),
+    sink: &mut (dyn RowSink + Send),
+    progress: &mut (dyn FnMut(u64) + Send),
 ) -> Result<RunSummary, SweepError> {
     let n = shard.len(eval.spec.total);
     let mut summary = RunSummary::default();
     let entry_bytes = estimate_entry_bytes(eval);
     let max_shared = (SHARED_LOADS_BYTES / entry_bytes.max(1)).clamp(1, CHUNK);
     let mut shared = Shared::default();
+    let mut write = |rows: Option<(Vec<Row>, u64)>| -> Result<(), SweepError> {
+        if let Some((rows, done)) = rows {
+            for row in &rows {
+                sink.row(eval, row)?;
+                summary.add(row);
+            }
+            progress(done);
+        }
+        Ok(())
+    };
+    let mut pending: Option<(Vec<Row>, u64)> = None;
     let mut start = 0u64;
     while start < n {
         let end = (start + CHUNK as u64).min(n);
         let variants: Vec<u64> = (start..end).map(|j| shard.variant(j)).collect();
-        let rows = chunk_rows(eval, &variants, max_shared, &mut shared);
-        for row in &rows {
-            sink.row(eval, row)?;
-            summary.add(row);
-        }
-        progress(end);
+        let previous = pending.take();
+        let (rows, written) = rayon::join(|| chunk_rows(eval, &variants, max_shared, &mut shared), || write(previous));
+        written?;
+        pending = Some((rows, end));
         start = end;
     }
+    write(pending)?;
     Ok(summary)
 }
 
