@@ -31,6 +31,14 @@ y = [math.log(t) for _, _, t in rows]
 mx, my = sum(x) / len(x), sum(y) / len(y)
 slope = sum((a - mx) * (b - my) for a, b in zip(x, y)) / sum((a - mx) ** 2 for a in x)
 print(f"\nlog-log slope of time against N·C over the grid: {slope:.3f} (target 1.00 ± 0.1)")
+T = {(n, c): t for n, c, t in rows}
+def fit(pts):
+    xs = [math.log(a) for a, _ in pts]; ys = [math.log(b) for _, b in pts]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    return sum((a - mx) * (b - my) for a, b in zip(xs, ys)) / sum((a - mx) ** 2 for a in xs)
+print("slope in C at fixed N: " + ", ".join(f"N={n}: {fit([(c, T[n, c]) for c in (10, 100, 1000)]):.3f}" for n in (40, 400, 4000)))
+print("slope in N at fixed C: " + ", ".join(f"C={c}: {fit([(n, T[n, c]) for n in (40, 400, 4000)]):.3f}" for c in (10, 100, 1000)))
+print(f"slope over the grid without C = 10: {fit([(n * c, T[n, c]) for n in (40, 400, 4000) for c in (100, 1000)]):.3f}")
 # cost model t = a·N·C + b·N + c0 (least squares): per station-case, per station, fixed
 import itertools
 A = [[n * c, n, 1.0] for n, c, _ in rows]
