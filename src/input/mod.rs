@@ -2,6 +2,7 @@
 //! and geometry importers. Every error names the file, sheet, row and column (or line).
 
 pub mod aircraft;
+pub mod legacy;
 pub mod parameters;
 pub mod schema;
 pub mod sheets;
@@ -22,11 +23,14 @@ pub struct InputBundle {
     pub aircraft: Aircraft,
     /// The sheets as read.
     pub sheets: SheetSet,
+    /// The thesis workbook's inputs, when the input has `Legacy` sheets.
+    pub legacy: Option<crate::model::legacy::LegacyInputs>,
 }
 
 /// Read and check an aircraft workbook or CSV folder.
 pub fn read_input(path: &Path) -> Result<InputBundle, Error> {
     let sheets = sheets::read_sheets(path)?;
     let aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path))?;
-    Ok(InputBundle { aircraft, sheets })
+    let legacy = legacy::read_legacy(&sheets)?;
+    Ok(InputBundle { aircraft, sheets, legacy })
 }

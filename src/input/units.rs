@@ -43,6 +43,8 @@ pub enum Dimension {
     Time,
     /// 1/s (Hz)
     Frequency,
+    /// m/s²
+    Acceleration,
 }
 
 impl Dimension {
@@ -65,6 +67,7 @@ impl Dimension {
             Dimension::PerAngle => "1/rad",
             Dimension::Time => "s",
             Dimension::Frequency => "Hz",
+            Dimension::Acceleration => "m/s2",
         }
     }
     /// A word for messages ("a length").
@@ -86,6 +89,7 @@ impl Dimension {
             Dimension::PerAngle => "a slope per angle",
             Dimension::Time => "a time",
             Dimension::Frequency => "a frequency",
+            Dimension::Acceleration => "an acceleration",
         }
     }
 }
@@ -225,6 +229,8 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
         "min" => u(Time, 60.0),
         "h" | "hr" => u(Time, 3600.0),
         "hz" => u(Frequency, 1.0),
+        "m/s2" | "m/s/s" => u(Acceleration, 1.0),
+        "ft/s2" | "ft/s/s" => u(Acceleration, FOOT_M),
         _ => None,
     }
 }
@@ -334,6 +340,8 @@ mod tests {
             ("1/rad", PerAngle, 1.0),
             ("1/deg", PerAngle, 57.29577951308232),
             ("-", Dimensionless, 1.0),
+            ("m/s2", Acceleration, 1.0),
+            ("ft/s2", Acceleration, 0.3048),
         ];
         for &(u, d, f) in cases {
             let got = si(1.0, u, d);

@@ -4,6 +4,7 @@
 
 pub mod cases;
 pub mod example;
+pub mod legacy;
 pub mod mass;
 pub mod material;
 pub mod planform;

@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use super::inputs::{LegacyError, LegacyInputs};
+use crate::model::legacy::{LegacyError, LegacyInputs};
 use super::quirks::{Quirk, Quirks};
 use super::sheet::{compute, ThesisSheet};
 

@@ -55,15 +55,13 @@
 
 mod comparison;
 pub mod formulas;
-mod inputs;
 mod quirks;
 mod sheet;
 pub mod span;
 mod tables;
-mod thesis_data;
 
 pub use comparison::{comparison_row, method_comparison, ComparisonRow, RootValues};
-pub use inputs::{LegacyConstants, LegacyError, LegacyInputs, LegacyParameter, LegacyRow};
+pub use crate::model::legacy::{LegacyConstants, LegacyError, LegacyInputs, LegacyParameter, LegacyRow};
 pub use quirks::{Quirk, QuirkError, Quirks};
 pub use sheet::{compute, SheetFactors, ThesisRow, ThesisSheet};
 pub use tables::{B1Row, B2Row, B3Row, C1Row, ColumnDoc, D1Row, D2Row, D3Row, Table};

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::formulas as f;
-use super::inputs::{LegacyError, LegacyInputs};
+use crate::model::legacy::{LegacyError, LegacyInputs};
 use super::quirks::{Quirk, Quirks};
 use super::span::{self, MomentRule};
 use super::tables::{B1Row, B2Row, B3Row, C1Row, D1Row, D2Row, D3Row, Table};

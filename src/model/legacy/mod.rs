@@ -6,6 +6,8 @@
 
 use serde::Serialize;
 
+mod thesis_data;
+
 /// One row of the `Legacy` sheet: `row | eta [-] | chord [m] | cl [-] | cm [-] | h_front [m] |
 /// h_rear \[m\] | engine_mass \[kg\]` (FINDINGS §2, `tables/inputs.csv`). Row 0 is the root row;
 /// rows 1.. are OpenVSP strip centres.
@@ -230,7 +232,7 @@ impl LegacyInputs {
     /// [`LegacyConstants::thesis`].
     pub fn thesis() -> LegacyInputs {
         LegacyInputs {
-            rows: super::thesis_data::THESIS_ROWS
+            rows: thesis_data::THESIS_ROWS
                 .iter()
                 .map(|r| LegacyRow {
                     eta: r[0],
