@@ -17,10 +17,13 @@
 //!
 //! # Meaning and units
 //! `Yle` is the strip's leading-edge y at its spanwise centre; `Area = WSTRIP·CHORD`, so the
-//! strip width is `Area/Chord`; `c_cl` (`CNC`) is chord × cl, the span loading, so the running
-//! lift is `q·c_cl`. wingbox takes `cl = c_cl/Chord` so that `cl·c` is exactly AVL's span
-//! loading. `cm_c/4` is about the quarter chord. AVL has no units: lengths are multiplied by
-//! [`AeroOptions::length_unit_m`] (default 1, metres).
+//! strip width is `Area/Chord`. The section lift coefficient is the `cl` column (`CL_LSTRP`,
+//! stability axes): it is what AVL sums into `CLsurf` (on the sample, Σ cl·Area/Ssurf =
+//! 0.0856706 against `CLsurf = 0.08567`). `c_cl` (`CNC`, chord × cl from the span loading) is
+//! kept in [`AvlStrip::c_cl`]; it differs from Chord·cl by 1e-4 relative there (Σ c_cl·Area/
+//! (Chord·Ssurf) = 0.0856617) and is used only when a table has no `cl` column. The running
+//! lift is `q·c·cl`. `cm_c/4` is about the quarter chord. AVL has no units: lengths are
+//! multiplied by [`AeroOptions::length_unit_m`] (default 1, metres).
 
 use crate::error::InputError;
 use crate::input::aero::{
@@ -52,8 +55,10 @@ pub struct AvlStrip {
     pub chord: f64,
     /// `Area` = width × chord.
     pub area: f64,
-    /// `c_cl` = chord × cl.
+    /// `c_cl` = chord × cl (AVL's `CNC` span loading).
     pub c_cl: f64,
+    /// `cl` (stability axes), if the table has it.
+    pub cl: Option<f64>,
     /// `cm_c/4`, if the table has it.
     pub cm_quarter_chord: Option<f64>,
     /// 1-based line.
@@ -142,6 +147,7 @@ pub(crate) fn read_avl_text(text: &str, file: &str) -> Result<AvlStripForces, In
                     chord: req(&["Chord"])?,
                     area: req(&["Area"])?,
                     c_cl: req(&["c_cl"])?,
+                    cl: col(&["cl"]),
                     cm_quarter_chord: col(&["cm_c/4"]),
                     line: n,
                 };
@@ -277,7 +283,7 @@ impl AvlStripForces {
     /// `(YDUP)` copy; [`SurfaceSelector::Name`] matches the name without ` (YDUP)`, so it takes
     /// both halves; [`SurfaceSelector::Number`] takes that surface only. The file totals are
     /// `CLsurf` referred to Ssurf of the surface that gives the half, with reference area
-    /// 2·Ssurf (so `Σ c_cl·Δy / Ssurf` is compared with it).
+    /// 2·Ssurf (so `Σ cl·c·Δy / Ssurf` = Σ cl·Area/Ssurf is compared with it).
     pub fn select(&self, options: &AeroOptions) -> Result<SpanwiseAero, InputError> {
         let file = self.file.as_str();
         select_case(file, 1, &options.case, |_| (None, None, None), |_| "the one case of an AVL FS file".to_string())?;
@@ -313,7 +319,7 @@ impl AvlStripForces {
                 raw.push(RawStrip {
                     y: st.y_le,
                     chord: st.chord,
-                    cl: st.c_cl / st.chord,
+                    cl: st.cl.unwrap_or(st.c_cl / st.chord),
                     cm: st.cm_quarter_chord,
                     cz: None,
                     width: Some(st.area / st.chord),
@@ -332,7 +338,7 @@ impl AvlStripForces {
                 cmy: None,
                 basis: format!(
                     "CLsurf referred to Ssurf of surface {} '{}' (line {line}); reference area 2·Ssurf, so CL from \
-                     strips = Σ c_cl·(Area/Chord) / Ssurf",
+                     strips = Σ cl·Area / Ssurf",
                     s.number, s.name
                 ),
             })
