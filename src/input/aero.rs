@@ -511,17 +511,26 @@ pub fn strip_edges_from_centres(
     }
 }
 
-/// How the running load is continued from the outermost strip centre to the tip.
+/// How the running load is continued from the outermost strip centre to the tip edge (the
+/// outer edge of the outermost strip).
+///
+/// The default is [`TipRule::Hold`]. A strip's `cl·c` is its average loading over its width,
+/// and the strip sum is how VSPAERO, AVL and XFLR5 integrate their own CL; holding the value
+/// over the outer half of the last strip keeps that lift, and puts it slightly outboard of the
+/// true distribution (whose circulation falls to zero at a free tip within that half strip),
+/// so root bending is over- rather than under-estimated. The half strip is narrow for the
+/// cosine/sine spacings these programs use (DA62 sample: 0.14 m of 6.48 m). Taking the load
+/// linearly to zero instead ([`TipRule::ToZeroAtTipEdge`], the lifting-line tip condition
+/// Γ(b/2) = 0) drops ½·lₙ·wₙ/2: 0.5 % of the half-wing lift on the DA62 sample, 0.6 % on the
+/// AVL Hershey wing and 2.9 % on the 5-strip jarc wing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum TipRule {
-    /// Linear from the outermost centre to zero at the outer edge of the outermost strip (the
-    /// tip). The default: at a free tip the bound circulation and so the lift vanish
-    /// (Kutta–Joukowski, l = ρVΓ with Γ(b/2) = 0, Anderson, Fundamentals of Aerodynamics §5.3).
+    /// Held at the outermost centre's value up to the tip edge, zero beyond. The default.
     #[default]
-    ToZeroAtTipEdge,
-    /// Held at the outermost centre's value up to the tip edge (for a tip with an end plate or
-    /// winglet that keeps loading to the tip), zero beyond.
     Hold,
+    /// Linear from the outermost centre to zero at the tip edge (Kutta–Joukowski l = ρVΓ with
+    /// Γ = 0 at a free tip, Anderson, Fundamentals of Aerodynamics §5.3).
+    ToZeroAtTipEdge,
 }
 
 /// Strip loads mapped onto planform stations ([`map_to_stations`]).
@@ -561,10 +570,10 @@ impl StationAero {
 /// increasing, ≥ 0).
 ///
 /// Rule: the span loading l/q = cl·c is linear in y between strip centres. Inboard of the
-/// innermost centre it is held constant to y = 0 (the wing's root strip carries over the
-/// centreline, where VSPAERO, XFLR5 and AVL models continue the wing). Outboard of the
-/// outermost centre it follows `tip` (default: linear to zero at the tip edge); beyond the tip
-/// edge it is zero. `cm` is linear between centres and held at both ends. The result gives the
+/// innermost centre it is held constant to y = 0 (the root strip's average loading, carried
+/// to the centreline where VSPAERO, XFLR5 and AVL models continue the wing). Outboard of the
+/// outermost centre it follows `tip` ([`TipRule`]; default: held to the tip edge); beyond the
+/// tip edge it is zero. `cm` is linear between centres and held at both ends. The result gives the
 /// half-wing integral before (strip sum) and after (trapezoid on the stations), so a user can
 /// see what the station spacing kept: the trapezoid converges to the integral of the
 /// interpolant, which differs from the strip sum by the interpolation error only.
