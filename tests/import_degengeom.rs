@@ -67,7 +67,7 @@ fn damaged_degengeom_files_give_file_and_line() {
     let t = text();
     let cases: Vec<(String, &str, &str)> = vec![
         // a field dropped from a row
-        (edit_line(&t, 1888, |l| l.splitn(2, ", ").nth(1).unwrap().to_string()), "d.csv:1888:", "expected 66 values in a STICK_NODE row (header at line 1885 has 66 names), found 65"),
+        (edit_line(&t, 1888, |l| l.split_once(", ").unwrap().1.to_string()), "d.csv:1888:", "expected 66 values in a STICK_NODE row (header at line 1885 has 66 names), found 65"),
         // a number replaced by text (chord is field 15)
         (edit_line(&t, 1887, |l| {
             let mut f: Vec<&str> = l.split(',').collect();

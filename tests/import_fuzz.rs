@@ -212,6 +212,17 @@ proptest! {
     }
 }
 
+/// Counts taken from a file are not trusted for allocation or arithmetic.
+#[test]
+fn huge_counts_are_errors_not_crashes() {
+    let dg = format!("LIFTING_SURFACE,W,0,ID\nSTICK_NODE, {}\n# lex,ley,lez,chord,toc,\n0,0,0,1,0.1\n", u64::MAX / 2);
+    assert!(degengeom::read_degengeom(dg.as_bytes(), "d").is_err());
+    let af = format!("DEMO GEOM AIRFOIL FILE\nX\n0 Sym\n{0} Upper\n{0} Lower\n0 0\n1 0\n", usize::MAX);
+    assert!(airfoil::read_airfoil(af.as_bytes(), "a").is_err());
+    let led = "X\n999999999 999999999\n0 0\n1 0\n";
+    assert!(airfoil::read_airfoil(led.as_bytes(), "l").is_err());
+}
+
 /// Latin-1: every byte decodes to one character; invalid UTF-8 never fails or panics.
 #[test]
 fn every_byte_decodes_as_latin1() {

@@ -275,7 +275,7 @@ fn thirteen_and_fourteen_column_layouts() {
     for line in t.split('\n') {
         let tok: Vec<&str> = line.split_whitespace().collect();
         if tok.first() == Some(&"Wing") || (tok.len() == 16 && tok[0].parse::<i64>().is_ok()) {
-            v14 += &format!("{}\n", keep(line, &c14).replace("V/Vref", "V/Vref"));
+            v14 += &format!("{}\n", keep(line, &c14));
             if in_case1 {
                 v13 += &format!("{}\n", keep(line, &c13).replace("V/Vref", "V/Vinf"));
             }

@@ -19,6 +19,10 @@
 //! same wing (0, 1.11189, 2.33731, 3.47486, 4.37452, 5.0) to 5 digits, and
 //! Σ Cl·c·Δy/(Sref/2) equals the file's CL (0.68117) to all printed digits.
 
+// `InputError` (src/error.rs) is the project's error type for user input and is larger than
+// clippy's `result_large_err` threshold; boxing it is a decision for error.rs, not a reader.
+#![allow(clippy::result_large_err)]
+
 use std::path::Path;
 
 use crate::error::{Error, InputError};
@@ -421,7 +425,7 @@ pub(crate) fn assemble_half_wing(
     };
     let mut strips = Vec::with_capacity(chosen.len());
     for (s, w) in chosen.iter().zip(widths) {
-        if !(w > 0.0) {
+        if w.is_nan() || w <= 0.0 {
             return Err(crate::input::text::line_error(
                 file,
                 s.line,
@@ -582,9 +586,12 @@ pub fn map_to_stations(aero: &SpanwiseAero, station_y_m: &[f64], tip: TipRule) -
     if aero.strips.is_empty() {
         return Err(file_error(file, "no strips to map onto stations"));
     }
+    if let Some(&y) = station_y_m.iter().find(|y| !y.is_finite() || **y < 0.0) {
+        return Err(file_error(file, format!("station y must be ≥ 0 (starboard half wing), found {y} m")));
+    }
     for (i, pair) in station_y_m.windows(2).enumerate() {
         if let [a, b] = pair {
-            if !(b > a) {
+            if b <= a {
                 return Err(file_error(
                     file,
                     format!(
@@ -594,9 +601,6 @@ pub fn map_to_stations(aero: &SpanwiseAero, station_y_m: &[f64], tip: TipRule) -
                 ));
             }
         }
-    }
-    if let Some(&y) = station_y_m.iter().find(|y| !(**y >= 0.0) || !y.is_finite()) {
-        return Err(file_error(file, format!("station y must be ≥ 0 (starboard half wing), found {y} m")));
     }
     let tip_edge = aero.tip_edge_m();
     let mut knots: Vec<(f64, f64)> = aero.strips.iter().map(|s| (s.y_m, s.cl_c_m())).collect();

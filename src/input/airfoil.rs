@@ -22,6 +22,10 @@
 //! linearly between its points; the maximum is searched over every point of both surfaces
 //! (the thickness is piecewise linear between them, so its maximum is at one of them).
 
+// `InputError` (src/error.rs) is the project's error type for user input and is larger than
+// clippy's `result_large_err` threshold; boxing it is a decision for error.rs, not a reader.
+#![allow(clippy::result_large_err)]
+
 use crate::error::InputError;
 use crate::input::text::{decode, file_error, is_blank, line_error, numbered_lines, parse_number, shorten, tokens, Fields};
 
@@ -109,12 +113,13 @@ pub fn read_airfoil(bytes: &[u8], file: &str) -> Result<Airfoil, InputError> {
             let low = pts.iter().map(|&(x, y, n)| (x, -y, n)).collect();
             (up, low)
         } else {
-            if pts.len() != nu + nl {
+            let total = nu.saturating_add(nl);
+            if pts.len() != total {
                 let at = content.last().map(|l| l.0).unwrap_or(first_n);
                 return Err(line_error(
                     file,
                     at,
-                    format!("expected Num Pnts Upper + Lower = {nu} + {nl} = {} points, found {}", nu + nl, pts.len()),
+                    format!("expected Num Pnts Upper + Lower = {nu} + {nl} = {total} points, found {}", pts.len()),
                 ));
             }
             let (u, l) = pts.split_at(nu);
@@ -189,7 +194,7 @@ fn finish(
         .unwrap_or((0.0, 0.0));
     let te_x = all.map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
     let chord = te_x - le_x;
-    if !(chord > 0.0) {
+    if chord.is_nan() || chord <= 0.0 {
         return Err(file_error(file, "the coordinates span no chord (every x is the same)"));
     }
     let norm = |s: &[LinePoint]| -> Vec<(f64, f64, usize)> {
@@ -223,7 +228,7 @@ fn finish(
 fn surface_y(surface: &[(f64, f64)], x: f64) -> Option<f64> {
     let first = surface.first()?;
     let last = surface.last()?;
-    if !(x >= first.0 && x <= last.0) {
+    if !(first.0..=last.0).contains(&x) {
         return None;
     }
     for pair in surface.windows(2) {
@@ -277,7 +282,7 @@ impl Airfoil {
         let scale = match t_c {
             Some(t) => {
                 let (t_max, _) = self.max_thickness();
-                if !(t_max > 0.0) {
+                if t_max.is_nan() || t_max <= 0.0 {
                     return Err(format!("the section '{}' has no thickness to scale", self.name));
                 }
                 t / t_max

@@ -25,6 +25,10 @@
 //! lift is `q·c·cl`. `cm_c/4` is about the quarter chord. AVL has no units: lengths are
 //! multiplied by [`AeroOptions::length_unit_m`] (default 1, metres).
 
+// `InputError` (src/error.rs) is the project's error type for user input and is larger than
+// clippy's `result_large_err` threshold; boxing it is a decision for error.rs, not a reader.
+#![allow(clippy::result_large_err)]
+
 use crate::error::InputError;
 use crate::input::aero::{
     assemble_half_wing, select_case, AeroFormat, AeroOptions, CmReference, FileTotals, HalfWing, RawStrip,
@@ -313,7 +317,7 @@ impl AvlStripForces {
         let mut raw = Vec::new();
         for s in &chosen {
             for st in &s.strips {
-                if !(st.chord > 0.0) {
+                if st.chord.is_nan() || st.chord <= 0.0 {
                     return Err(line_error(file, st.line, format!("expected a chord > 0, found {}", st.chord)));
                 }
                 raw.push(RawStrip {

@@ -17,6 +17,10 @@
 //! mirrored to the starboard convention. OpenVSP has no units: lengths are multiplied by
 //! the caller's length unit in metres (1 = the model is in metres).
 
+// `InputError` (src/error.rs) is the project's error type for user input and is larger than
+// clippy's `result_large_err` threshold; boxing it is a decision for error.rs, not a reader.
+#![allow(clippy::result_large_err)]
+
 use crate::error::InputError;
 use crate::input::text::{csv_fields, decode, file_error, is_blank, line_error, numbered_lines, ColumnNames, Fields};
 
@@ -136,7 +140,8 @@ pub fn read_degengeom(bytes: &[u8], file: &str) -> Result<DegenGeom, InputError>
         let table = "DegenGeom STICK_NODE";
         let (xi, yi, zi) = (cols.require(file, &["lex"], table)?, cols.require(file, &["ley"], table)?, cols.require(file, &["lez"], table)?);
         let (ci, ti) = (cols.require(file, &["chord"], table)?, cols.require(file, &["toc"], table)?);
-        let mut rows = Vec::with_capacity(count);
+        // The count comes from the file: never reserve more than the lines that are left.
+        let mut rows = Vec::with_capacity(count.min(lines.len().saturating_sub(i)));
         while rows.len() < count {
             let Some(&(m, row)) = lines.get(i) else {
                 let end = lines.last().map(|l| l.0).unwrap_or(n);

@@ -31,6 +31,10 @@
 //! [`AeroOptions::length_unit_m`] (default 1, i.e. the model is taken to be in metres), and
 //! q by `mass_unit_kg / (length_unit_m · time_unit_s²)`.
 
+// `InputError` (src/error.rs) is the project's error type for user input and is larger than
+// clippy's `result_large_err` threshold; boxing it is a decision for error.rs, not a reader.
+#![allow(clippy::result_large_err)]
+
 use crate::error::InputError;
 use crate::input::aero::{
     assemble_half_wing, select_case, AeroFormat, AeroOptions, CmReference, FileTotals, RawStrip, SpanwiseAero,

@@ -21,6 +21,10 @@
 //! `CmAirf@chord/4` is about the quarter chord. XFLR5 writes no reference area: the strips'
 //! CL is on the wing's own projected area 2·Σc·Δy.
 
+// `InputError` (src/error.rs) is the project's error type for user input and is larger than
+// clippy's `result_large_err` threshold; boxing it is a decision for error.rs, not a reader.
+#![allow(clippy::result_large_err)]
+
 use crate::error::InputError;
 use crate::input::aero::{
     assemble_half_wing, select_case, AeroFormat, AeroOptions, CmReference, FileTotals, RawStrip, SpanwiseAero,
