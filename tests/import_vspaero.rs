@@ -258,6 +258,28 @@ fn long_and_7x_history_layouts() {
     assert_eq!((t[0].cl, t[0].cmy), (0.75587, Some(-1.46151)));
 }
 
+/// The 7.x `.polar` (formats doc §1.5: two banner lines, then 48 names with `CLtot`/`CMytot`).
+#[test]
+fn seven_x_polar_layout() {
+    let names = "Beta Mach AoA Re/1e6 CLo CLi CLtot CDo CDi CDtot CSo CSi CStot L/D E CMox CMoy CMoz CMix CMiy CMiz CMxtot CMytot CMztot CFox CFoy CFoz CFix CFiy CFiz CFxtot CFytot CFztot CLwtot CDwtot CSwtot CLiw CDiw CSiw CFwxtot CFwytot CFwztot CFiwx CFiwy CFiwz LoDw Ew StallFactor";
+    let n: Vec<&str> = names.split(' ').collect();
+    assert_eq!(n.len(), 48);
+    let row = |aoa: f64, cl: f64| {
+        n.iter()
+            .map(|k| match *k {
+                "Mach" => format!("{:16.12}", 0.15),
+                "AoA" => format!("{aoa:16.12}"),
+                "CLtot" => format!("{cl:16.12}"),
+                "CMytot" => format!("{:16.12}", -1.3),
+                _ => format!("{:16.12}", 0.0),
+            })
+            .collect::<String>()
+    };
+    let polar = format!("  Surface Integration Forces and Moments -->\n  Surf-Surf Wake-Wake\n{names}\n{}\n{}\n", row(9.0, 0.68117), row(10.0, 0.75587));
+    let p = read_polar(polar.as_bytes(), "v7.polar").unwrap();
+    assert_eq!(p.iter().map(|t| (t.aoa_deg, t.cl, t.cmy, t.line)).collect::<Vec<_>>(), vec![(9.0, 0.68117, Some(-1.3), 4), (10.0, 0.75587, Some(-1.3), 5)]);
+}
+
 /// The 13- and 14-column layouts, made from the jarc 16-column rows by dropping columns (and, for
 /// 13, the Comp tables and the case header, which VSPAERO 3.x–4.x did not write).
 #[test]

@@ -26,7 +26,7 @@
 use std::path::Path;
 
 use crate::error::{Error, InputError};
-use crate::input::text::{decode, file_error, numbered_lines, tokens};
+use crate::input::text::{decode, file_error, line_error, numbered_lines, parse_number, shorten, tokens};
 use crate::input::{avl, vspaero, xflr5};
 
 /// Which program's file a [`SpanwiseAero`] came from.
@@ -139,6 +139,16 @@ pub enum HalfWing {
     Starboard,
     /// The y < 0 strips, mirrored to y > 0.
     PortMirrored,
+}
+
+impl HalfWing {
+    /// Words for messages and descriptions.
+    pub fn describe(self) -> &'static str {
+        match self {
+            HalfWing::Starboard => "starboard half, y > 0",
+            HalfWing::PortMirrored => "port half, y < 0, mirrored",
+        }
+    }
 }
 
 /// Which half to take.
@@ -426,7 +436,7 @@ pub(crate) fn assemble_half_wing(
     let mut strips = Vec::with_capacity(chosen.len());
     for (s, w) in chosen.iter().zip(widths) {
         if w.is_nan() || w <= 0.0 {
-            return Err(crate::input::text::line_error(
+            return Err(line_error(
                 file,
                 s.line,
                 format!("expected a strip width > 0, found {w}"),
@@ -723,7 +733,7 @@ pub fn detect_format(text: &str) -> Option<FileFormat> {
         .take(20)
         .filter(|(_, l)| {
             let t = tokens(l);
-            t.len() == 2 && t.iter().all(|x| crate::input::text::parse_number(x).is_some())
+            t.len() == 2 && t.iter().all(|x| parse_number(x).is_some())
         })
         .count();
     if numeric_pairs >= 10 {
@@ -737,6 +747,25 @@ pub fn detect_format(text: &str) -> Option<FileFormat> {
 /// Errors name the file (and line where there is one); a file that is none of the three gets a
 /// message saying what was looked for, and a `.history`/`.polar`/airfoil/DegenGeom file is
 /// named as such, since those hold no span loads.
+///
+/// ```
+/// use wingbox::input::aero::{map_to_stations, read_aero, AeroOptions, TipRule};
+///
+/// // Two AVL strips of a wing 2 m long (AVL 3.3x layout).
+/// let fs = "  Surface # 1     Wing\n     Surface area =    2.000000\n\n Strip Forces referred to Strip Area, Chord\n\
+///     j      Yle    Chord     Area     c cl      ai      cl_norm  cl       cd       cdv    cm_c/4    cm_LE  C.P.x/c\n\
+///      1   0.5000   1.0000   1.0000   0.5000   0.0000   0.5000   0.5000   0.0000   0.0000   0.0000   0.0000    0.250\n\
+///      2   1.5000   1.0000   1.0000   0.3000   0.0000   0.3000   0.3000   0.0000   0.0000   0.0000   0.0000    0.250\n";
+/// let aero = read_aero(fs.as_bytes(), "wing.fs", &AeroOptions::default()).unwrap();
+/// assert_eq!(aero.strips.len(), 2);
+/// assert!((aero.cl_c_integral_m2() - 0.8).abs() < 1e-12); // Σ cl·c·Δy
+/// let st = map_to_stations(&aero, &[0.0, 1.0, 2.0], TipRule::Hold).unwrap();
+/// assert_eq!(st.cl_c_m, vec![0.5, 0.4, 0.3]);
+/// assert!((st.stations_integral_m2 - 0.8).abs() < 1e-12);
+///
+/// let e = read_aero(b"hello", "x.lod", &AeroOptions::default()).unwrap_err();
+/// assert!(e.to_string().starts_with("x.lod: cannot tell the format"));
+/// ```
 pub fn read_aero(bytes: &[u8], file: &str, options: &AeroOptions) -> Result<SpanwiseAero, InputError> {
     let text = decode(bytes);
     match detect_format(&text) {
@@ -758,7 +787,7 @@ pub fn read_aero(bytes: &[u8], file: &str, options: &AeroOptions) -> Result<Span
             let first = numbered_lines(&text)
                 .into_iter()
                 .find(|(_, l)| !l.trim().is_empty())
-                .map(|(n, l)| format!("line {n} is '{}'", crate::input::text::shorten(l.trim(), 60)))
+                .map(|(n, l)| format!("line {n} is '{}'", shorten(l.trim(), 60)))
                 .unwrap_or_else(|| "the file is empty".to_string());
             Err(file_error(
                 file,

@@ -74,6 +74,18 @@ pub struct SparDepths {
 type LinePoint = (f64, f64, usize);
 
 /// Read an airfoil file of any of the three layouts.
+///
+/// ```
+/// use wingbox::input::airfoil::read_airfoil;
+///
+/// // A diamond section (Selig order: TE, upper, LE, lower, TE), 10 % thick at mid-chord.
+/// let dat = "DIAMOND\n1.0 0.0\n0.5 0.05\n0.0 0.0\n0.5 -0.05\n1.0 0.0\n";
+/// let a = read_airfoil(dat.as_bytes(), "diamond.dat").unwrap();
+/// assert!((a.thickness_at(0.25).unwrap() - 0.05).abs() < 1e-12);
+/// assert_eq!(a.max_thickness(), (0.1, 0.5));
+/// let d = a.spar_depths(2.0, 0.25, 0.75, None).unwrap();
+/// assert!((d.h_front_m - 0.1).abs() < 1e-12 && (d.h_rear_m - 0.1).abs() < 1e-12);
+/// ```
 pub fn read_airfoil(bytes: &[u8], file: &str) -> Result<Airfoil, InputError> {
     let text = decode(bytes);
     let lines: Vec<(usize, &str)> = numbered_lines(&text)

@@ -356,10 +356,7 @@ impl AvlStripForces {
                 "surface{} {} ({})",
                 if chosen.len() > 1 { "s" } else { "" },
                 numbers.join(", "),
-                match half {
-                    HalfWing::Starboard => "starboard half, y > 0",
-                    HalfWing::PortMirrored => "port half, y < 0, mirrored",
-                }
+                half.describe()
             ),
             half,
             q_pa: None,

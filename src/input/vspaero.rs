@@ -368,7 +368,7 @@ pub(crate) fn read_lod_text(text: &str, file: &str) -> Result<VspaeroLod, InputE
     let lines = numbered_lines(text);
     let last_line = lines.last().map(|l| l.0).unwrap_or(1);
     let mut cases: Vec<LodCase> = Vec::new();
-    // The case being built: its header, and whether it has a table yet.
+    // A case header that has been read and is waiting for its span-load table.
     let mut pending_header: Option<CaseHeader> = None;
     enum Table {
         None,
@@ -599,10 +599,7 @@ impl VspaeroLod {
             if chosen.len() > 1 { "s" } else { "" },
             numbers.join(", "),
             name.map(|n| format!(" '{n}'")).unwrap_or_default(),
-            match half {
-                crate::input::aero::HalfWing::Starboard => "starboard half, y > 0",
-                crate::input::aero::HalfWing::PortMirrored => "port half, y < 0, mirrored",
-            }
+            half.describe()
         );
         let one_half_only = {
             let pos = raw.iter().any(|r| r.y > 0.0);

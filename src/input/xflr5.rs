@@ -285,10 +285,7 @@ impl Xflr5OpPoint {
                 k + 1,
                 if wing.name.is_empty() { "(unnamed)" } else { wing.name.as_str() },
                 wing.header_line,
-                match half {
-                    crate::input::aero::HalfWing::Starboard => "starboard half, y > 0",
-                    crate::input::aero::HalfWing::PortMirrored => "port half, y < 0, mirrored",
-                }
+                half.describe()
             ),
             half,
             q_pa: None,
