@@ -15,9 +15,9 @@
 //! when the file holds strips on both sides of it (or one on it); otherwise the innermost centre
 //! minus half the first spacing, not below 0. If that recursion gives a strip of zero or negative
 //! width (centres that are not midpoints), edges fall back to midpoints between centres. On the
-//! sample `jarc99_valcs1_vlm_v6.lod` the rebuilt edges are the DegenGeom cross-sections of the
-//! same wing (0, 1.11189, 2.33731, 3.47486, 4.37452, 5.0) to 5 digits, and
-//! Σ Cl·c·Δy/(Sref/2) equals the file's CL (0.68117) to all printed digits.
+//! sample `jarc99_valcs1_vlm_v6.lod` the rebuilt edges (0, 1.11188, 2.33732, 3.47486, 4.37452,
+//! 4.99998) are the DegenGeom cross-sections of the same wing (0, 1.111889, 2.337313, 3.474874,
+//! 4.374508, 5.0) within 3e-5, and Σ Cl·c·Δy/(Sref/2) = 0.681167 against the file's CL 0.68117.
 
 // `InputError` (src/error.rs) is the project's error type for user input and is larger than
 // clippy's `result_large_err` threshold; boxing it is a decision for error.rs, not a reader.
