@@ -1,13 +1,20 @@
 //! Readers: the aircraft workbook (calamine) or CSV folder, unit parsing, and the aerodynamic
 //! and geometry importers. Every error names the file, sheet, row and column (or line).
 
+pub mod aero;
 pub mod aircraft;
+pub mod airfoil;
+pub mod avl;
+pub mod degengeom;
 pub mod legacy;
 pub mod parameters;
 pub mod schema;
 pub mod sheets;
 pub mod table;
+pub mod text;
 pub mod units;
+pub mod vspaero;
+pub mod xflr5;
 
 use std::path::Path;
 
