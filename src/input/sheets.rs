@@ -3,13 +3,31 @@
 
 use std::path::Path;
 
-use calamine::{open_workbook_auto, Data, Reader};
+use std::io::Cursor;
+
+use calamine::{Data, DataRef, Reader};
 
 use crate::error::{Error, InputError, Location};
 use crate::input::table::{Cell, Table};
 
 /// Largest input file accepted [bytes]; larger files are refused before they are opened.
 pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+
+/// Largest total uncompressed size of the parts of a zipped workbook (xlsx, xlsm, xlsb, ods)
+/// [bytes]: checked on the zip central directory before anything is inflated, so a zip bomb
+/// (a small file whose sheet inflates to gigabytes) is refused instead of filling the memory.
+pub const MAX_UNZIPPED_BYTES: u64 = 512 << 20;
+
+/// Largest number of cells of one sheet's grid (the rectangle from A1-ish to the farthest
+/// non-empty cell): 100 000 stations × 50 columns. A stray value far below or right of a
+/// table would otherwise make a grid of billions of empty cells.
+pub const MAX_SHEET_CELLS: usize = 5_000_000;
+
+/// Largest number of lines of a CSV sheet (Excel's row limit).
+pub const MAX_CSV_LINES: usize = 1_048_576;
+
+/// Largest number of sheets (or CSV files in a folder) read.
+pub const MAX_SHEETS: usize = 1_000;
 
 /// The raw sheets of one input, by name, in file order.
 #[derive(Debug, Clone)]
@@ -96,7 +114,10 @@ pub fn read_sheets(path: &Path) -> Result<SheetSet, Error> {
     }
     let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
     match ext.as_str() {
-        "xlsx" | "xlsm" | "xlsb" | "xls" | "xla" | "xlam" | "ods" => read_workbook(path, &display),
+        "xlsx" | "xlsm" | "xlsb" | "xls" | "xla" | "xlam" | "ods" => {
+            let bytes = std::fs::read(path).map_err(|source| Error::Io { path: display.clone(), source })?;
+            Ok(read_workbook_bytes(&bytes, &display)?)
+        }
         "csv" => Err(InputError::new(
             Location::file(&display),
             "a single CSV file is not an aircraft: give the folder that holds Aircraft.csv, Stations.csv, …",
@@ -123,24 +144,210 @@ fn data_to_cell(d: &Data) -> Cell {
     }
 }
 
-fn read_workbook(path: &Path, display: &str) -> Result<SheetSet, Error> {
-    let mut wb = open_workbook_auto(path).map_err(|e| {
+fn data_ref_to_cell(d: DataRef<'_>) -> Cell {
+    match d {
+        DataRef::Empty => Cell::Empty,
+        DataRef::Float(v) => Cell::Number(v),
+        DataRef::Int(v) => Cell::Number(v as f64),
+        DataRef::String(s) => Cell::Text(s),
+        DataRef::SharedString(s) => Cell::Text(s.to_string()),
+        DataRef::Bool(b) => Cell::Bool(b),
+        DataRef::Error(e) => Cell::Error(format!("{e}")),
+        DataRef::DateTime(dt) => Cell::DateTime(dt.as_f64()),
+        DataRef::DateTimeIso(_) | DataRef::DurationIso(_) => Cell::DateTime(f64::NAN),
+    }
+}
+
+/// The container formats a workbook can come in, told from its bytes (not its name).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum WorkbookKind {
+    Xlsx,
+    Xlsb,
+    Ods,
+    Xls,
+}
+
+/// Which workbook the bytes hold; for zipped formats the central directory is checked first
+/// against [`MAX_UNZIPPED_BYTES`] (nothing is inflated).
+fn sniff_workbook(bytes: &[u8], display: &str) -> Result<WorkbookKind, InputError> {
+    let not_a_workbook = |what: &str| {
+        InputError::new(Location::file(display), format!("cannot read the workbook: {what}"))
+            .with_hint("is it a real spreadsheet file, saved and not password-protected?")
+    };
+    if bytes.is_empty() {
+        return Err(not_a_workbook("the file is empty (0 bytes)"));
+    }
+    if bytes.starts_with(&[0xD0, 0xCF, 0x11, 0xE0, 0xA1, 0xB1, 0x1A, 0xE1]) {
+        return Ok(WorkbookKind::Xls);
+    }
+    if !bytes.starts_with(b"PK") {
+        let text_like = bytes.iter().take(512).all(|b| b.is_ascii_graphic() || b.is_ascii_whitespace());
+        return Err(not_a_workbook(if text_like {
+            "the file is text, not a spreadsheet (a CSV renamed to .xlsx? give a folder of CSV files instead)"
+        } else {
+            "the file is neither a zip archive (xlsx, xlsm, xlsb, ods) nor an Excel 97-2003 file (xls)"
+        }));
+    }
+    let mut zip = zip::ZipArchive::new(Cursor::new(bytes))
+        .map_err(|e| not_a_workbook(&format!("the zip archive is damaged or truncated ({e})")))?;
+    let mut total: u64 = 0;
+    let mut largest: (u64, String) = (0, String::new());
+    let mut kind = None;
+    for i in 0..zip.len() {
+        let f = zip.by_index_raw(i).map_err(|e| not_a_workbook(&format!("the zip archive is damaged ({e})")))?;
+        let size = f.size();
+        let name = String::from_utf8_lossy(f.name_raw()).into_owned();
+        total = total.saturating_add(size);
+        if size > largest.0 {
+            largest = (size, name.clone());
+        }
+        match name.as_str() {
+            "xl/workbook.xml" => kind = kind.or(Some(WorkbookKind::Xlsx)),
+            "xl/workbook.bin" => kind = kind.or(Some(WorkbookKind::Xlsb)),
+            "content.xml" => kind = kind.or(Some(WorkbookKind::Ods)),
+            _ => {}
+        }
+    }
+    if total > MAX_UNZIPPED_BYTES {
+        return Err(InputError::new(
+            Location::file(display),
+            format!(
+                "the workbook unpacks to {} MB ({} alone is {} MB); wingbox reads workbooks up to {} MB unpacked",
+                total >> 20,
+                largest.1,
+                largest.0 >> 20,
+                MAX_UNZIPPED_BYTES >> 20
+            ),
+        )
+        .with_hint("a zip bomb, or a sheet with formatting or values far below the table? delete the unused rows and columns"));
+    }
+    kind.ok_or_else(|| not_a_workbook("the zip archive holds no workbook part (xl/workbook.xml or content.xml)"))
+}
+
+/// The grid-size check of one sheet: `rows × cols` cells at most [`MAX_SHEET_CELLS`].
+fn check_grid_size(display: &str, sheet: &str, rows: usize, cols: usize, far: Option<(usize, usize)>) -> Result<(), InputError> {
+    if rows.saturating_mul(cols) <= MAX_SHEET_CELLS {
+        return Ok(());
+    }
+    let mut loc = Location::sheet(display, sheet);
+    if let Some((r, c)) = far {
+        loc = loc.with_row(r).with_col(c);
+    }
+    Err(InputError::new(
+        loc,
+        format!("the sheet spans {rows} rows × {cols} columns; wingbox reads sheets of up to {MAX_SHEET_CELLS} cells"),
+    )
+    .with_hint("delete stray values far below or to the right of the table"))
+}
+
+/// Read every sheet of a workbook held in memory (xlsx, xlsm, xlsb, ods, xls; the kind is
+/// told from the bytes). Zipped workbooks are checked for their unpacked size first, and
+/// every sheet for its grid size, so neither a zip bomb nor a stray far cell exhausts memory.
+pub fn read_workbook_bytes(bytes: &[u8], display: &str) -> Result<SheetSet, InputError> {
+    let kind = sniff_workbook(bytes, display)?;
+    let cannot = |e: &dyn std::fmt::Display| {
         InputError::new(Location::file(display), format!("cannot read the workbook: {e}"))
             .with_hint("is it a real spreadsheet file, saved and not password-protected?")
-    })?;
-    let names: Vec<String> = wb.sheet_names().to_vec();
+    };
     let mut sheets = Vec::new();
+    match kind {
+        WorkbookKind::Xlsx => {
+            let mut wb: calamine::Xlsx<_> = calamine::open_workbook_from_rs(Cursor::new(bytes)).map_err(|e| cannot(&e))?;
+            let names: Vec<String> = wb.sheet_names().to_vec();
+            check_sheet_count(display, names.len())?;
+            for name in names {
+                // stream the cells: the grid is built only once its size is known to be sane
+                let mut cells: Vec<(usize, usize, Cell)> = Vec::new();
+                let Ok(mut reader) = wb.worksheet_cells_reader(&name) else { continue };
+                let (mut r0, mut c0, mut r1, mut c1) = (usize::MAX, usize::MAX, 0usize, 0usize);
+                loop {
+                    let next = reader
+                        .next_cell()
+                        .map_err(|e| cannot(&format!("sheet '{name}': {e}")))?;
+                    let Some(cell) = next else { break };
+                    let (r, c) = (cell.get_position().0 as usize, cell.get_position().1 as usize);
+                    let value = data_ref_to_cell(cell.get_value().clone());
+                    if value.is_blank() {
+                        continue;
+                    }
+                    (r0, c0, r1, c1) = (r0.min(r), c0.min(c), r1.max(r), c1.max(c));
+                    check_grid_size(display, &name, r1 - r0 + 1, c1 - c0 + 1, Some((r + 1, c)))?;
+                    if cells.len() >= MAX_SHEET_CELLS {
+                        return Err(check_grid_size(display, &name, MAX_SHEET_CELLS + 1, 1, None).unwrap_err());
+                    }
+                    cells.push((r, c, value));
+                }
+                if cells.is_empty() {
+                    sheets.push(RawSheet { name, file: display.to_string(), first_row: 1, first_col: 0, grid: vec![] });
+                    continue;
+                }
+                let mut grid = vec![vec![Cell::Empty; c1 - c0 + 1]; r1 - r0 + 1];
+                for (r, c, v) in cells {
+                    if let Some(slot) = grid.get_mut(r - r0).and_then(|row| row.get_mut(c - c0)) {
+                        *slot = v;
+                    }
+                }
+                sheets.push(RawSheet { name, file: display.to_string(), first_row: r0 + 1, first_col: c0, grid });
+            }
+        }
+        WorkbookKind::Xlsb => {
+            let wb: calamine::Xlsb<_> = calamine::open_workbook_from_rs(Cursor::new(bytes)).map_err(|e| cannot(&e))?;
+            ranges_to_sheets(wb, display, &mut sheets)?;
+        }
+        WorkbookKind::Ods => {
+            let wb: calamine::Ods<_> = calamine::open_workbook_from_rs(Cursor::new(bytes)).map_err(|e| cannot(&e))?;
+            ranges_to_sheets(wb, display, &mut sheets)?;
+        }
+        WorkbookKind::Xls => {
+            let wb: calamine::Xls<_> = calamine::open_workbook_from_rs(Cursor::new(bytes)).map_err(|e| cannot(&e))?;
+            ranges_to_sheets(wb, display, &mut sheets)?;
+        }
+    }
+    Ok(SheetSet { display_name: display.to_string(), sheets })
+}
+
+fn check_sheet_count(display: &str, n: usize) -> Result<(), InputError> {
+    if n > MAX_SHEETS {
+        return Err(InputError::new(
+            Location::file(display),
+            format!("{n} sheets: wingbox reads inputs of up to {MAX_SHEETS} sheets"),
+        ));
+    }
+    Ok(())
+}
+
+/// The sheets of a workbook read through calamine's dense ranges (xlsb, ods, xls; calamine
+/// caps a range at its own MAX_CELLS), each checked against [`MAX_SHEET_CELLS`] before the
+/// grid is copied.
+fn ranges_to_sheets<RS, R>(mut wb: R, display: &str, sheets: &mut Vec<RawSheet>) -> Result<(), InputError>
+where
+    RS: std::io::Read + std::io::Seek,
+    R: Reader<RS>,
+    R::Error: std::fmt::Display,
+{
+    let names: Vec<String> = wb.sheet_names().to_vec();
+    check_sheet_count(display, names.len())?;
     for name in names {
         let range = match wb.worksheet_range(&name) {
             Ok(r) => r,
-            // chart sheets and other non-cell sheets have no range: skip them
-            Err(_) => continue,
+            Err(e) => {
+                let text = e.to_string();
+                if text.to_ascii_lowercase().contains("cell") && text.to_ascii_lowercase().contains("limit") {
+                    return Err(InputError::new(Location::sheet(display, &name), format!("cannot read the sheet: {text}"))
+                        .with_hint("delete stray values far below or to the right of the table"));
+                }
+                // chart sheets and other non-cell sheets have no range: skip them
+                continue;
+            }
         };
+        let (h, w) = range.get_size();
+        let far = range.end().map(|(r, c)| (r as usize + 1, c as usize));
+        check_grid_size(display, &name, h, w, far)?;
         let (first_row, first_col) = range.start().map(|(r, c)| (r as usize + 1, c as usize)).unwrap_or((1, 0));
         let grid = range.rows().map(|r| r.iter().map(data_to_cell).collect()).collect();
         sheets.push(RawSheet { name, file: display.to_string(), first_row, first_col, grid });
     }
-    Ok(SheetSet { display_name: display.to_string(), sheets })
+    Ok(())
 }
 
 fn read_csv_folder(dir: &Path, display: &str) -> Result<SheetSet, Error> {
@@ -151,6 +358,7 @@ fn read_csv_folder(dir: &Path, display: &str) -> Result<SheetSet, Error> {
         .filter(|p| p.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("csv")))
         .collect();
     files.sort();
+    check_sheet_count(display, files.len())?;
     let mut sheets = Vec::new();
     for f in files {
         let name = f.file_stem().and_then(|s| s.to_str()).unwrap_or("").to_string();
@@ -179,7 +387,7 @@ pub fn parse_csv_bytes(bytes: &[u8], display: &str) -> Result<Vec<Vec<Cell>>, In
     let text = match std::str::from_utf8(bytes) {
         Ok(t) => t,
         Err(e) => {
-            let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
+            let line = 1 + bytes.get(..e.valid_up_to()).unwrap_or(&[]).iter().filter(|&&b| b == b'\n').count();
             return Err(InputError::new(Location::line(display, line), "expected UTF-8 text, found other bytes")
                 .with_hint("save the CSV as UTF-8"));
         }
@@ -197,8 +405,12 @@ pub fn parse_csv_bytes(bytes: &[u8], display: &str) -> Result<Vec<Vec<Cell>>, In
         .flexible(true)
         .delimiter(delimiter)
         .from_reader(text.as_bytes());
-    let mut grid = Vec::new();
+    let mut grid: Vec<Vec<Cell>> = Vec::new();
     let mut expected_line = 1u64;
+    let mut cells = 0usize;
+    // newlines before `counted_to` (the csv reader's records come in file order)
+    let (mut counted_to, mut newlines) = (0usize, 0u64);
+    let bytes = text.as_bytes();
     for rec in rdr.records() {
         let rec = rec.map_err(|e| {
             let line = e.position().map(|p| p.line() as usize).unwrap_or(0);
@@ -208,16 +420,32 @@ pub fn parse_csv_bytes(bytes: &[u8], display: &str) -> Result<Vec<Vec<Cell>>, In
         // newlines before the record's first byte and pad with blank rows
         let line = match rec.position() {
             Some(p) => {
-                let bytes = text.as_bytes();
                 let mut start = (p.byte() as usize).min(bytes.len());
                 // the position may point at the skipped empty lines before the record
-                while start < bytes.len() && matches!(bytes[start], b'\n' | b'\r') {
+                while start < bytes.len() && matches!(bytes.get(start), Some(b'\n' | b'\r')) {
                     start += 1;
                 }
-                1 + bytes[..start].iter().filter(|&&b| b == b'\n').count() as u64
+                if start >= counted_to {
+                    newlines += bytes.get(counted_to..start).unwrap_or(&[]).iter().filter(|&&b| b == b'\n').count() as u64;
+                    counted_to = start;
+                }
+                1 + newlines
             }
             None => expected_line,
         };
+        if line > MAX_CSV_LINES as u64 {
+            return Err(InputError::new(
+                Location::line(display, line as usize),
+                format!("more than {MAX_CSV_LINES} lines: wingbox reads CSV sheets of up to {MAX_CSV_LINES} lines"),
+            ));
+        }
+        cells = cells.saturating_add(rec.len());
+        if cells > MAX_SHEET_CELLS {
+            return Err(InputError::new(
+                Location::line(display, line as usize),
+                format!("more than {MAX_SHEET_CELLS} cells: wingbox reads sheets of up to {MAX_SHEET_CELLS} cells"),
+            ));
+        }
         while expected_line < line {
             grid.push(Vec::new());
             expected_line += 1;
