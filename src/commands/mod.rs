@@ -19,6 +19,10 @@ pub fn load_cases(ac: &Aircraft) -> Result<(Option<Envelope>, Vec<LoadCase>)> {
         CasesMode::Explicit => None,
         _ => Some(envelope::build(ac).map_err(|e| Error::Model(format!("flight envelope: {e}")))?),
     };
+    if let Some(e) = &env {
+        // VS1 < VA ≤ VC < VD in every diagram (read_input ran it with cell locations already)
+        crate::model::validate::check_envelope(ac, e, &Default::default())?;
+    }
     let generated = env.as_ref().map(|e| e.cases.clone()).unwrap_or_default();
     Ok((env, select_cases(ac, ac.cases_mode, generated)))
 }

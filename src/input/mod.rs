@@ -19,7 +19,7 @@ pub mod xflr5;
 use std::path::Path;
 
 use crate::error::Error;
-use crate::model::Aircraft;
+use crate::model::{validate, Aircraft};
 
 pub use sheets::SheetSet;
 
@@ -34,10 +34,41 @@ pub struct InputBundle {
     pub legacy: Option<crate::model::legacy::LegacyInputs>,
 }
 
-/// Read and check an aircraft workbook or CSV folder.
+/// Read and check an aircraft workbook or CSV folder: the sheets, the model built cell by
+/// cell, then the model-level checks of [`crate::model::validate`] (including the speed order
+/// of the flight envelope, when one is generated). Warnings land in `aircraft.warnings`.
 pub fn read_input(path: &Path) -> Result<InputBundle, Error> {
     let sheets = sheets::read_sheets(path)?;
-    let aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path))?;
+    let mut aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path))?;
+    let origin = origin_of(&sheets);
+    let warnings = validate::validate(&aircraft, &origin)?;
+    aircraft.warnings.extend(warnings);
+    if aircraft.cases_mode != crate::model::CasesMode::Explicit {
+        // an envelope that cannot be built is reported by the command that needs it
+        if let Ok(env) = crate::envelope::build(&aircraft) {
+            let warnings = validate::check_envelope(&aircraft, &env, &origin)?;
+            aircraft.warnings.extend(warnings);
+        }
+    }
     let legacy = legacy::read_legacy(&sheets)?;
     Ok(InputBundle { aircraft, sheets, legacy })
+}
+
+/// Where the model's values came from, for the locations of model-level errors.
+pub fn origin_of(sheets: &SheetSet) -> validate::Origin {
+    let mut origin = validate::Origin { file: sheets.display_name.clone(), ..Default::default() };
+    if let Ok(Some(t)) = sheets.table("Stations") {
+        origin.stations_file = t.file.clone();
+    }
+    if let Ok(Some(t)) = sheets.table("Aircraft") {
+        origin.aircraft_file = t.file.clone();
+        if let Ok(p) = parameters::Parameters::from_table(&t, parameters::AIRCRAFT_PARAMETERS) {
+            for spec in parameters::AIRCRAFT_PARAMETERS {
+                if let Some(l) = p.location(spec.name) {
+                    origin.parameters.insert(spec.name.to_string(), l.clone());
+                }
+            }
+        }
+    }
+    origin
 }

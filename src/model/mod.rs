@@ -8,6 +8,7 @@ pub mod legacy;
 pub mod mass;
 pub mod material;
 pub mod planform;
+pub mod validate;
 
 pub use cases::{CaseKind, LoadCase};
 pub use mass::{FuelTank, MassCase, PointMass};

@@ -1,0 +1,682 @@
+//! Model-level checks, run after the builder and before any analysis: everything a cell-by-cell
+//! reader cannot see (numbers that went non-finite in unit conversion or in a derived quantity,
+//! spars deeper than the chord, masses that do not add up, implausible material constants,
+//! speeds out of order once the envelope is built, sizes that would exhaust memory), and the
+//! finite-output check of the analysis results.
+//!
+//! Each check is an error (the model cannot be analysed, or is certainly wrong: exit 1) or a
+//! warning (plausible but suspicious: reported in the summary and the JSON `warnings`).
+//! Errors are gathered, not stopped at the first, so a user fixes a sheet in one pass; each
+//! names the file, sheet and row when the model knows them ([`Origin`]).
+//!
+//! The builder in [`crate::input::aircraft`] already checks every cell as it reads it
+//! (positive chords, increasing y, tanks on the wing, MZFW ≤ MTOW, …) with the cell's exact
+//! address; the checks here repeat the cheap structural ones only so that a model built in
+//! code (library users, the fuzzer) meets the same contract.
+//!
+//! ```
+//! let ac = wingbox::model::example::rectangular_wing(5);
+//! let warnings = wingbox::model::validate::validate(&ac, &Default::default()).unwrap();
+//! assert!(warnings.is_empty(), "{warnings:?}");
+//! let mut bad = ac.clone();
+//! bad.stations[2].chord_m = f64::NAN;
+//! let e = wingbox::model::validate::validate(&bad, &Default::default()).unwrap_err();
+//! assert!(e.to_string().contains("chord"), "{e}");
+//! ```
+
+use std::collections::BTreeMap;
+
+use crate::envelope::Envelope;
+use crate::error::{Error, InputError, Location};
+use crate::loads::SpanLoads;
+use crate::model::{Aircraft, LoadCase, Material};
+use crate::sizing::Sizing;
+
+/// Most point masses, tanks, mass cases, explicit load cases and altitudes accepted.
+pub const MAX_ITEMS: usize = 10_000;
+/// Most altitudes of the load-case matrix.
+pub const MAX_ALTITUDES: usize = 100;
+/// Most (load case × station) values of one quantity: 50 million (3 quantities × 8 bytes ×
+/// 50 M = 1.2 GB for the per-case loads). Beyond that the run would exhaust memory.
+pub const MAX_CASE_STATIONS: usize = 50_000_000;
+/// Most errors listed in one report (the rest are counted).
+pub const MAX_LISTED_ERRORS: usize = 25;
+
+/// Where the model came from, for error locations: the input as named, the file of the
+/// `Stations` sheet (the workbook, or `Stations.csv` of a folder), and the cells of the
+/// `Aircraft` parameters. [`Default`] names nothing (a model built in code).
+#[derive(Debug, Clone, Default)]
+pub struct Origin {
+    /// The input file or folder as the user named it.
+    pub file: String,
+    /// The file holding the `Stations` sheet.
+    pub stations_file: String,
+    /// The file holding the `Aircraft` sheet.
+    pub aircraft_file: String,
+    /// Value cell of each `Aircraft` parameter that was given (lower-case name).
+    pub parameters: BTreeMap<String, Location>,
+}
+
+impl Origin {
+    fn file_or_model(f: &str) -> String {
+        if f.is_empty() { "model".to_string() } else { f.to_string() }
+    }
+    /// Location of parameter `name` (its value cell when known, else the Aircraft sheet).
+    pub fn parameter(&self, name: &str) -> Location {
+        self.parameters
+            .get(name)
+            .cloned()
+            .unwrap_or_else(|| Location::sheet(Self::file_or_model(&self.aircraft_file), "Aircraft"))
+    }
+    /// Location of the `Stations` row `row` (0 = a generated station: the sheet only).
+    pub fn station_row(&self, row: usize) -> Location {
+        let loc = Location::sheet(Self::file_or_model(&self.stations_file), "Stations");
+        if row > 0 { loc.with_row(row) } else { loc }
+    }
+    /// Location of a whole sheet of the input.
+    pub fn sheet(&self, sheet: &str) -> Location {
+        Location::sheet(Self::file_or_model(&self.file), sheet)
+    }
+}
+
+/// Errors and warnings gathered by the checks.
+#[derive(Debug, Default)]
+struct Findings {
+    errors: Vec<InputError>,
+    warnings: Vec<String>,
+}
+
+impl Findings {
+    fn error(&mut self, location: Location, message: impl Into<String>) {
+        self.errors.push(InputError::new(location, message));
+    }
+    fn error_hint(&mut self, location: Location, message: impl Into<String>, hint: impl Into<String>) {
+        self.errors.push(InputError::new(location, message).with_hint(hint));
+    }
+    fn warn(&mut self, location: &Location, message: impl AsRef<str>) {
+        self.warnings.push(format!("{location}: {}", message.as_ref()));
+    }
+    /// An error when `v` is not finite.
+    fn finite(&mut self, location: impl FnOnce() -> Location, what: &str, v: f64) -> bool {
+        if v.is_finite() {
+            true
+        } else {
+            self.error_hint(location(), format!("{what} is {v}, expected a finite number"), "a unit conversion or a derived value overflowed: check the magnitude and unit");
+            false
+        }
+    }
+    fn finish(self) -> Result<Vec<String>, Error> {
+        if self.errors.is_empty() {
+            return Ok(self.warnings);
+        }
+        let mut errors = self.errors;
+        if errors.len() == 1 {
+            return Err(Error::Input(errors.remove(0)));
+        }
+        let more = errors.len().saturating_sub(MAX_LISTED_ERRORS);
+        errors.truncate(MAX_LISTED_ERRORS);
+        if more > 0 {
+            let loc = errors.last().map(|e| Location::file(e.location.file.clone())).unwrap_or_default();
+            errors.push(InputError::new(loc, format!("… and {more} more problems")));
+        }
+        Err(Error::InputMany(errors))
+    }
+}
+
+/// Check the model `ac` before any analysis. Returns the warnings (to be appended to
+/// `ac.warnings`), or every error found.
+pub fn validate(ac: &Aircraft, origin: &Origin) -> Result<Vec<String>, Error> {
+    let mut f = Findings::default();
+    sizes(ac, origin, &mut f);
+    if !f.errors.is_empty() {
+        // nothing else is worth checking on a model too big to analyse
+        return f.finish();
+    }
+    parameters(ac, origin, &mut f);
+    stations(ac, origin, &mut f);
+    masses(ac, origin, &mut f);
+    for (param, m) in [
+        ("skin_material", &ac.materials.skin),
+        ("spar_material", &ac.materials.spar),
+        ("rib_material", &ac.materials.rib),
+        ("stringer_material", &ac.materials.stringer),
+    ] {
+        material(m, &origin.parameter(param), &mut f);
+    }
+    explicit_cases(ac, origin, &mut f);
+    f.finish()
+}
+
+/// How many load cases the envelope will generate at most (before explicit ones): per mass
+/// case and altitude PHAA, PLAA, NHAA, NLAA and up to six gust cases.
+pub fn generated_case_estimate(ac: &Aircraft) -> usize {
+    ac.mass_cases.len().saturating_mul(ac.altitudes_m.len().max(1)).saturating_mul(10)
+}
+
+fn sizes(ac: &Aircraft, o: &Origin, f: &mut Findings) {
+    let n = ac.stations.len();
+    if n < 2 {
+        f.error(o.station_row(0), format!("expected at least 2 stations (root and tip), found {n}"));
+    }
+    if n > crate::input::aircraft::MAX_STATIONS {
+        f.error(o.station_row(0), format!("{n} stations: wingbox accepts at most {}", crate::input::aircraft::MAX_STATIONS));
+    }
+    for (what, count, sheet) in [
+        ("point masses", ac.point_masses.len(), "PointMasses"),
+        ("fuel tanks", ac.tanks.len(), "Fuel"),
+        ("mass cases", ac.mass_cases.len(), "MassCases"),
+        ("explicit load cases", ac.explicit_cases.len(), "LoadCases"),
+    ] {
+        if count > MAX_ITEMS {
+            f.error(o.sheet(sheet), format!("{count} {what}: wingbox accepts at most {MAX_ITEMS}"));
+        }
+    }
+    if ac.altitudes_m.len() > MAX_ALTITUDES {
+        f.error(o.parameter("altitudes"), format!("{} altitudes: wingbox accepts at most {MAX_ALTITUDES}", ac.altitudes_m.len()));
+    }
+    if ac.mass_cases.is_empty() {
+        f.error(o.sheet("MassCases"), "the aircraft has no mass case");
+    }
+    let cases = generated_case_estimate(ac).saturating_add(ac.explicit_cases.len());
+    if cases.saturating_mul(n) > MAX_CASE_STATIONS {
+        f.error_hint(
+            o.station_row(0),
+            format!(
+                "about {cases} load cases × {n} stations = {} values per quantity: more than wingbox analyses ({MAX_CASE_STATIONS})",
+                cases.saturating_mul(n)
+            ),
+            "use fewer stations, altitudes or mass cases",
+        );
+    }
+}
+
+fn parameters(ac: &Aircraft, o: &Origin, f: &mut Findings) {
+    let p = |name: &str| o.parameter(name);
+    let positive = |f: &mut Findings, name: &str, v: f64| {
+        if f.finite(|| p(name), &format!("parameter '{name}'"), v) && v <= 0.0 {
+            f.error(p(name), format!("parameter '{name}' must be positive, found {v}"));
+        }
+    };
+    positive(f, "mtow", ac.mtow_kg);
+    positive(f, "s_ref", ac.s_ref_m2);
+    positive(f, "span", ac.span_m);
+    positive(f, "mac", ac.mac_m);
+    positive(f, "cl_alpha", ac.cl_alpha_per_rad);
+    positive(f, "cl_max", ac.cl_max);
+    positive(f, "stringer_pitch", ac.stiffening.stringer_pitch_m);
+    positive(f, "rib_pitch", ac.stiffening.rib_pitch_m);
+    positive(f, "k_skin", ac.buckling.k_skin);
+    positive(f, "k_web", ac.buckling.k_web);
+    positive(f, "k_rib", ac.buckling.k_rib);
+    positive(f, "min_gauge_skin", ac.min_gauge.skin_m);
+    positive(f, "min_gauge_web", ac.min_gauge.web_m);
+    positive(f, "min_gauge_rib", ac.min_gauge.rib_m);
+    if f.finite(|| p("stringer_area"), "parameter 'stringer_area'", ac.stiffening.stringer_area_m2) && ac.stiffening.stringer_area_m2 < 0.0 {
+        f.error(p("stringer_area"), format!("parameter 'stringer_area' must be zero or positive, found {}", ac.stiffening.stringer_area_m2));
+    }
+    if let Some(w) = ac.stiffening.web_stiffener_pitch_m {
+        positive(f, "web_stiffener_pitch", w);
+    }
+    f.finite(|| p("cl_min"), "parameter 'cl_min'", ac.cl_min);
+    f.finite(|| p("wing_lift_fraction"), "parameter 'wing_lift_fraction'", ac.wing_lift_fraction);
+    if f.finite(|| p("safety_factor"), "parameter 'safety_factor'", ac.safety_factor) && ac.safety_factor < 1.0 {
+        f.error(p("safety_factor"), format!("parameter 'safety_factor' must be at least 1.0, found {}", ac.safety_factor));
+    }
+    for (name, v) in [
+        ("vc", ac.speeds.vc_mps),
+        ("vd", ac.speeds.vd_mps),
+        ("va", ac.speeds.va_mps),
+        ("vb", ac.speeds.vb_mps),
+        ("mc", ac.speeds.mc),
+        ("md", ac.speeds.md),
+    ] {
+        if let Some(v) = v {
+            positive(f, name, v);
+        }
+    }
+    if let (Some(vc), Some(vd)) = (ac.speeds.vc_mps, ac.speeds.vd_mps) {
+        if vd <= vc {
+            f.error(p("vd"), format!("vd = {vd} m/s must be above vc = {vc} m/s (14 CFR 25.335(b))"));
+        }
+    }
+    if let (Some(va), Some(vc)) = (ac.speeds.va_mps, ac.speeds.vc_mps) {
+        if va > vc {
+            f.warn(&p("va"), format!("va = {va} m/s is above vc = {vc} m/s: VA = VC is used"));
+        }
+    }
+    if let Some(v) = ac.n_pos {
+        f.finite(|| p("n_pos"), "parameter 'n_pos'", v);
+    }
+    if let Some(v) = ac.n_neg {
+        f.finite(|| p("n_neg"), "parameter 'n_neg'", v);
+    }
+    if let Some(v) = ac.zmo_m {
+        f.finite(|| p("zmo"), "parameter 'zmo'", v);
+    }
+    for &h in &ac.altitudes_m {
+        if f.finite(|| p("altitudes"), "an altitude", h) && !(-610.0..=20_000.0).contains(&h) {
+            f.error(p("altitudes"), format!("altitude {h} m is outside −610 m … 20 000 m (the ISA range of wingbox)"));
+        }
+    }
+    // box layout: spars ordered and inside the chord
+    let l = &ac.layout;
+    for (name, v) in [("front_spar", l.front_spar_frac), ("rear_spar", l.rear_spar_frac), ("reference_axis", l.reference_axis_frac)] {
+        if f.finite(|| p(name), &format!("parameter '{name}'"), v) && !(0.0..=1.0).contains(&v) {
+            f.error(p(name), format!("parameter '{name}' must be a chord fraction in [0, 1], found {v}"));
+        }
+    }
+    if l.rear_spar_frac <= l.front_spar_frac {
+        f.error(p("rear_spar"), format!("rear_spar ({}) must lie aft of front_spar ({})", l.rear_spar_frac, l.front_spar_frac));
+    }
+    if !(l.front_spar_frac..=l.rear_spar_frac).contains(&l.reference_axis_frac) {
+        f.warn(&p("reference_axis"), format!(
+            "reference_axis x/c = {} lies outside the box ({} … {})",
+            l.reference_axis_frac, l.front_spar_frac, l.rear_spar_frac
+        ));
+    }
+    // derived
+    let ar = ac.aspect_ratio();
+    if f.finite(|| p("s_ref"), "the aspect ratio span²/s_ref", ar) && !(0.5..=60.0).contains(&ar) {
+        f.warn(&p("s_ref"), format!("aspect ratio span²/s_ref = {ar:.3} is outside 0.5 … 60: check span and s_ref and their units"));
+    }
+    if !ac.stations.is_empty() && ac.stations.iter().all(|s| s.chord_m.is_finite() && s.y_m.is_finite()) {
+        // the planform area of the stations against s_ref (both wings)
+        let area: f64 = 2.0
+            * ac.stations.windows(2).map(|w| match w {
+                [a, b] => 0.5 * (a.chord_m + b.chord_m) * (b.y_m - a.y_m),
+                _ => 0.0,
+            }).sum::<f64>();
+        let ratio = area / ac.s_ref_m2;
+        if area.is_finite() && ratio.is_finite() && !(0.5..=2.0).contains(&ratio) {
+            f.warn(&p("s_ref"), format!(
+                "the stations' planform area 2∫c dy = {area:.4} m² is {ratio:.3} × s_ref = {} m²: check the chord and y units",
+                ac.s_ref_m2
+            ));
+        }
+    }
+}
+
+fn stations(ac: &Aircraft, o: &Origin, f: &mut Findings) {
+    let semi = ac.semi_span_m();
+    let mut deep = 0usize;
+    let mut first_deep = None;
+    let mut prev: Option<&crate::model::Station> = None;
+    for (i, st) in ac.stations.iter().enumerate() {
+        let at = || o.station_row(st.source_row);
+        let y_ok = f.finite(at, &format!("station {} y", i + 1), st.y_m);
+        for (what, v) in [
+            ("chord", st.chord_m),
+            ("x_le", st.x_le_m),
+            ("cl", st.cl),
+            ("cm", st.cm),
+            ("x_ac", st.x_ac_frac),
+            ("h_front (front spar depth)", st.h_front_m),
+            ("h_rear (rear spar depth)", st.h_rear_m),
+            ("mass (per span)", st.mass_kg_per_m),
+            ("x_cg", st.x_cg_frac),
+        ] {
+            f.finite(at, what, v);
+        }
+        for (what, v) in [
+            ("t_skin_upper", st.design.t_skin_upper_m),
+            ("t_skin_lower", st.design.t_skin_lower_m),
+            ("t_web_front", st.design.t_web_front_m),
+            ("t_web_rear", st.design.t_web_rear_m),
+            ("t_rib", st.design.t_rib_m),
+        ] {
+            if let Some(v) = v {
+                if f.finite(at, what, v) && v <= 0.0 {
+                    f.error(at(), format!("{what} must be positive, found {v} m"));
+                }
+            }
+        }
+        if y_ok {
+            if st.y_m < 0.0 {
+                f.error(at(), format!("station y = {} m is negative: stations run from the centreline outboard (starboard half wing)", st.y_m));
+            }
+            if let Some(p) = prev {
+                if !(st.y_m > p.y_m) {
+                    f.error(at(), format!("stations must increase strictly in y: {} m follows {} m", st.y_m, p.y_m));
+                }
+            }
+            if st.y_m > semi * (1.0 + 1e-6) {
+                f.error(at(), format!("station y = {} m lies beyond the semi-span b/2 = {semi} m", st.y_m));
+            }
+        }
+        if st.chord_m.is_finite() && st.chord_m <= 0.0 {
+            f.error(at(), format!("chord must be positive, found {} m", st.chord_m));
+        }
+        if st.mass_kg_per_m.is_finite() && st.mass_kg_per_m < 0.0 {
+            f.error(at(), format!("mass per span must be zero or positive, found {} kg/m", st.mass_kg_per_m));
+        }
+        // the box section as the sizing sees it: the divisors of the formulas
+        let sec = crate::model::BoxSection::of(st, &ac.layout);
+        for (what, v) in [("front spar depth h_front", sec.h_front_m), ("rear spar depth h_rear", sec.h_rear_m), ("box width", sec.width_m)] {
+            if v.is_finite() && v <= 0.0 {
+                f.error_hint(
+                    at(),
+                    format!("{what} is {v} m: the box must have positive depth and width at every station"),
+                    "a spar at x/c = 0 or 1 has no depth; taper the tip to a small depth, not to zero",
+                );
+            } else if !v.is_finite() && st.chord_m.is_finite() && st.h_front_m.is_finite() && st.h_rear_m.is_finite() {
+                f.error(at(), format!("{what} is {v}: derived from the chord and spar positions, expected a finite number"));
+            }
+        }
+        if st.chord_m.is_finite() && st.chord_m > 0.0 {
+            let h = st.h_front_m.max(st.h_rear_m);
+            if h > st.chord_m {
+                f.error_hint(
+                    at(),
+                    format!("a spar depth ({h} m) is larger than the chord ({} m)", st.chord_m),
+                    "check the units of h_front, h_rear and chord (mm in a [m] column?)",
+                );
+            } else if h > 0.4 * st.chord_m {
+                deep += 1;
+                first_deep.get_or_insert((st.y_m, h / st.chord_m));
+            }
+            if st.cl.abs() > 5.0 {
+                f.warn(&at(), format!("section cl = {} is beyond any airfoil (|cl| > 5): a percentage, or cl·c in the cl column?", st.cl));
+            }
+        }
+        prev = Some(st);
+    }
+    if let Some((y, r)) = first_deep {
+        f.warn(&o.station_row(0), format!(
+            "at {deep} station(s) the spar depth is more than 40 % of the chord (first at y = {y:.3} m: h/c = {r:.3}): check the depths"
+        ));
+    }
+    // stringer pitch wider than the box: a single bay
+    if let Some(min_width) = ac
+        .stations
+        .iter()
+        .map(|s| ac.layout.box_width_m(s.chord_m))
+        .filter(|w| w.is_finite() && *w > 0.0)
+        .reduce(f64::min)
+    {
+        if ac.stiffening.stringer_pitch_m > min_width {
+            f.warn(&o.parameter("stringer_pitch"), format!(
+                "stringer_pitch = {} m is wider than the narrowest box ({min_width:.4} m): the covers are sized as one panel that wide",
+                ac.stiffening.stringer_pitch_m
+            ));
+        }
+    }
+    if ac.stiffening.rib_pitch_m.is_finite() && ac.stiffening.rib_pitch_m > semi {
+        f.warn(&o.parameter("rib_pitch"), format!("rib_pitch = {} m is longer than the semi-span ({semi} m)", ac.stiffening.rib_pitch_m));
+    }
+}
+
+fn masses(ac: &Aircraft, o: &Origin, f: &mut Findings) {
+    let (y_root, y_tip) = match (ac.stations.first(), ac.stations.last()) {
+        (Some(a), Some(b)) => (a.y_m, b.y_m),
+        _ => return,
+    };
+    let tol = 1e-9 * y_tip.abs().max(1.0);
+    if let Some(z) = ac.mzfw_kg {
+        if f.finite(|| o.parameter("mzfw"), "parameter 'mzfw'", z) {
+            if z <= 0.0 {
+                f.error(o.parameter("mzfw"), format!("parameter 'mzfw' must be positive, found {z}"));
+            } else if z > ac.mtow_kg {
+                f.error(o.parameter("mzfw"), format!("mzfw ({z} kg) exceeds mtow ({} kg)", ac.mtow_kg));
+            }
+        }
+    }
+    if let Some(l) = ac.mlw_kg {
+        if f.finite(|| o.parameter("mlw"), "parameter 'mlw'", l) && l > ac.mtow_kg {
+            f.error(o.parameter("mlw"), format!("mlw ({l} kg) exceeds mtow ({} kg)", ac.mtow_kg));
+        }
+    }
+    let fuel_sheet = o.sheet("Fuel");
+    for t in &ac.tanks {
+        let ok = [t.y_start_m, t.y_end_m, t.capacity_kg, t.usable_frac].iter().all(|v| v.is_finite());
+        if !ok {
+            f.error(fuel_sheet.clone(), format!("tank '{}' has a non-finite y_start, y_end, capacity or usable value", t.name));
+            continue;
+        }
+        if !(t.y_start_m >= y_root - tol && t.y_end_m <= y_tip + tol && t.y_end_m > t.y_start_m) {
+            f.error(fuel_sheet.clone(), format!(
+                "tank '{}' ({} … {} m) must lie on the wing ({y_root} … {y_tip} m) with y_end > y_start",
+                t.name, t.y_start_m, t.y_end_m
+            ));
+        }
+        if t.capacity_kg < 0.0 {
+            f.error(fuel_sheet.clone(), format!("tank '{}': capacity must be zero or positive, found {} kg", t.name, t.capacity_kg));
+        }
+        if !(t.usable_frac > 0.0 && t.usable_frac <= 1.0) {
+            f.error(fuel_sheet.clone(), format!("tank '{}': usable fraction must be in (0, 1], found {}", t.name, t.usable_frac));
+        }
+    }
+    let pm_sheet = o.sheet("PointMasses");
+    for pm in &ac.point_masses {
+        if !(pm.y_m.is_finite() && pm.x_m.is_finite() && pm.mass_kg.is_finite()) {
+            f.error(pm_sheet.clone(), format!("point mass '{}' has a non-finite y, x or mass", pm.name));
+            continue;
+        }
+        if !(pm.y_m >= y_root - tol && pm.y_m <= y_tip + tol) {
+            f.error(pm_sheet.clone(), format!("point mass '{}' at y = {} m lies outside the stations ({y_root} … {y_tip} m)", pm.name, pm.y_m));
+        }
+        if pm.mass_kg < 0.0 {
+            f.error(pm_sheet.clone(), format!("point mass '{}': mass must be zero or positive, found {} kg", pm.name, pm.mass_kg));
+        }
+        if pm.mass_kg > ac.mtow_kg {
+            f.error(pm_sheet.clone(), format!("point mass '{}' ({} kg) is heavier than the aircraft (mtow {} kg)", pm.name, pm.mass_kg, ac.mtow_kg));
+        }
+    }
+    let mc_sheet = o.sheet("MassCases");
+    for mc in &ac.mass_cases {
+        if !f.finite(|| mc_sheet.clone(), &format!("mass of mass case '{}'", mc.name), mc.mass_kg) {
+            continue;
+        }
+        if mc.mass_kg <= 0.0 {
+            f.error(mc_sheet.clone(), format!("mass case '{}': mass must be positive, found {} kg", mc.name, mc.mass_kg));
+        }
+        if mc.mass_kg > ac.mtow_kg * (1.0 + 1e-12) {
+            f.error(mc_sheet.clone(), format!("mass case '{}' ({} kg) exceeds mtow ({} kg)", mc.name, mc.mass_kg, ac.mtow_kg));
+        }
+        if mc.fuel_fill.len() != ac.tanks.len() {
+            f.error(mc_sheet.clone(), format!(
+                "mass case '{}' gives {} fill fractions for {} tanks",
+                mc.name,
+                mc.fuel_fill.len(),
+                ac.tanks.len()
+            ));
+            continue;
+        }
+        if let Some(v) = mc.fuel_fill.iter().find(|v| !(0.0..=1.0).contains(*v)) {
+            f.error(mc_sheet.clone(), format!("mass case '{}': fill fraction {v} is outside [0, 1] (fuel beyond the tank capacity)", mc.name));
+            continue;
+        }
+        let wing_fuel: f64 = ac.tanks.iter().zip(&mc.fuel_fill).map(|(t, fill)| 2.0 * t.usable_kg() * fill).sum();
+        if wing_fuel > mc.mass_kg {
+            f.error(mc_sheet.clone(), format!(
+                "mass case '{}': the fuel of both wings ({wing_fuel:.1} kg) exceeds the aircraft mass ({} kg)",
+                mc.name, mc.mass_kg
+            ));
+        }
+        let point: f64 = ac
+            .point_masses
+            .iter()
+            .filter(|p| p.cases.as_ref().is_none_or(|l| l.iter().any(|c| c.eq_ignore_ascii_case(&mc.name))))
+            .map(|p| p.mass_kg)
+            .sum();
+        if 2.0 * point > mc.mass_kg {
+            f.error(pm_sheet.clone(), format!(
+                "mass case '{}': the point masses of both wings ({:.1} kg) exceed the aircraft mass ({} kg)",
+                mc.name,
+                2.0 * point,
+                mc.mass_kg
+            ));
+        }
+    }
+}
+
+/// Physical checks of one material (the Materials sheet checks its cells as read; these also
+/// cover built-in and code-built materials).
+fn material(m: &Material, at: &Location, f: &mut Findings) {
+    let name = &m.name;
+    for (what, v) in [
+        ("E", m.e_pa),
+        ("G", m.g_pa),
+        ("density", m.density_kg_m3),
+        ("Fty", m.fty_pa),
+        ("Ftu", m.ftu_pa),
+        ("Fcy", m.fcy_pa),
+        ("Fsu", m.fsu_pa),
+    ] {
+        if f.finite(|| at.clone(), &format!("material '{name}': {what}"), v) && v <= 0.0 {
+            f.error(at.clone(), format!("material '{name}': {what} must be positive, found {v}"));
+        }
+    }
+    if !(m.nu > 0.0 && m.nu < 0.5) {
+        f.error(at.clone(), format!("material '{name}': Poisson's ratio nu must be in (0, 0.5), found {}", m.nu));
+    }
+    if !(m.e_pa.is_finite() && m.e_pa > 0.0) {
+        return;
+    }
+    for (what, v) in [("Fty", m.fty_pa), ("Ftu", m.ftu_pa), ("Fcy", m.fcy_pa), ("Fsu", m.fsu_pa)] {
+        if v >= m.e_pa {
+            f.error_hint(
+                at.clone(),
+                format!("material '{name}': {what} = {v} Pa is not below E = {} Pa (a strain above 100 %)", m.e_pa),
+                "check the units of the Materials columns (MPa against GPa?)",
+            );
+        }
+    }
+    if !(1e8..=1.2e12).contains(&m.e_pa) {
+        f.warn(at, format!("material '{name}': E = {} Pa is outside 0.1 … 1200 GPa: check its unit", m.e_pa));
+    }
+    if m.fty_pa > m.ftu_pa {
+        f.warn(at, format!("material '{name}': Fty = {} Pa is above Ftu = {} Pa", m.fty_pa, m.ftu_pa));
+    }
+    if !(10.0..=25_000.0).contains(&m.density_kg_m3) {
+        f.warn(at, format!("material '{name}': density {} kg/m³ is outside 10 … 25 000 kg/m³: check its unit", m.density_kg_m3));
+    }
+}
+
+fn explicit_cases(ac: &Aircraft, o: &Origin, f: &mut Findings) {
+    let sheet = o.sheet("LoadCases");
+    for c in &ac.explicit_cases {
+        if !(c.n.is_finite() && c.v_eas_mps.is_finite() && c.altitude_m.is_finite()) {
+            f.error(sheet.clone(), format!("load case '{}' has a non-finite n, v or altitude", c.id));
+            continue;
+        }
+        if c.v_eas_mps <= 0.0 {
+            f.error(sheet.clone(), format!("load case '{}': speed must be positive, found {} m/s", c.id, c.v_eas_mps));
+        }
+        if !(-610.0..=20_000.0).contains(&c.altitude_m) {
+            f.error(sheet.clone(), format!("load case '{}': altitude {} m is outside −610 m … 20 000 m", c.id, c.altitude_m));
+        }
+        if ac.mass_case_index(&c.mass_case).is_none() {
+            f.error(sheet.clone(), format!("load case '{}' names mass case '{}', which does not exist", c.id, c.mass_case));
+        }
+    }
+}
+
+/// Checks once the flight envelope is built: in every V-n diagram VS1 < VA ≤ VC < VD, and every
+/// speed and load factor finite. Returns warnings; an error when the order is broken (the
+/// diagram has no meaning then: typically a unit slip in mtow, s_ref, cl_max or vc).
+pub fn check_envelope(ac: &Aircraft, env: &Envelope, origin: &Origin) -> Result<Vec<String>, Error> {
+    let mut f = Findings::default();
+    let _ = ac;
+    for d in &env.diagrams {
+        let at = origin.sheet("Aircraft");
+        let tag = format!("mass case {} at {} m", d.mass_case, d.altitude_m);
+        let values = [
+            ("VS1", d.vs1_eas_mps),
+            ("VA", d.va_eas_mps),
+            ("VC", d.vc_eas_mps),
+            ("VD", d.vd_eas_mps),
+            ("n_pos", d.n_pos),
+            ("n_neg", d.n_neg),
+            ("gust Δn at VC", d.dn_vc),
+            ("gust Δn at VD", d.dn_vd),
+        ];
+        if !values.iter().all(|(what, v)| f.finite(|| at.clone(), &format!("{tag}: {what}"), *v)) {
+            continue;
+        }
+        let (vs1, va, vc, vd) = (d.vs1_eas_mps, d.va_eas_mps, d.vc_eas_mps, d.vd_eas_mps);
+        if vs1 >= vc {
+            f.error_hint(
+                origin.parameter("vc"),
+                format!("{tag}: the stall speed VS1 = {vs1:.2} m/s EAS is not below VC = {vc:.2} m/s EAS"),
+                "check mtow, s_ref, cl_max and vc and their units",
+            );
+        } else if vs1 >= va {
+            f.error_hint(
+                origin.parameter("va"),
+                format!("{tag}: VA = {va:.2} m/s EAS is not above the stall speed VS1 = {vs1:.2} m/s EAS"),
+                "VA must lie between VS1 and VC (14 CFR 25.335(c))",
+            );
+        }
+        if va > vc * (1.0 + 1e-12) {
+            f.error(origin.parameter("va"), format!("{tag}: VA = {va:.2} m/s EAS is above VC = {vc:.2} m/s EAS"));
+        }
+        if vd <= vc {
+            f.error(origin.parameter("vd"), format!("{tag}: VD = {vd:.2} m/s EAS is not above VC = {vc:.2} m/s EAS"));
+        }
+    }
+    for c in &env.cases {
+        if !(c.n_limit.is_finite() && c.v_eas_mps.is_finite()) {
+            f.error(origin.sheet("Aircraft"), format!("load case {}: n = {}, v = {} (expected finite numbers)", c.id, c.n_limit, c.v_eas_mps));
+        }
+    }
+    f.finish()
+}
+
+/// The results of an analysis hold only finite numbers: the first non-finite value of each
+/// quantity is reported with its case and station (instead of being written to a workbook).
+pub fn check_finite_results(ac: &Aircraft, cases: &[LoadCase], loads: &SpanLoads, sizing: &Sizing, origin: &Origin) -> Result<(), Error> {
+    let mut f = Findings::default();
+    let station = |s: usize| -> (String, Location) {
+        match ac.stations.get(s) {
+            Some(st) => (format!("station {} (y = {} m)", s + 1, st.y_m), origin.station_row(st.source_row)),
+            None => (format!("station {}", s + 1), origin.station_row(0)),
+        }
+    };
+    let report = |f: &mut Findings, what: String, values: &[f64]| {
+        if let Some(s) = values.iter().position(|v| !v.is_finite()) {
+            let (name, at) = station(s);
+            f.error_hint(
+                at,
+                format!("{what} went non-finite ({}) at {name}", values.get(s).copied().unwrap_or(f64::NAN)),
+                "an input out of proportion (a near-zero depth, width or modulus?): nothing was written",
+            );
+        }
+    };
+    for (ci, cl) in loads.cases.iter().enumerate() {
+        let id = cases.get(ci).map(|c| c.id.as_str()).unwrap_or("?");
+        report(&mut f, format!("shear force V of case {id}"), &cl.v_n);
+        report(&mut f, format!("bending moment M of case {id}"), &cl.m_nm);
+        report(&mut f, format!("torque T of case {id}"), &cl.t_nm);
+    }
+    let comps = sizing.sized.iter();
+    for (name, rs) in comps {
+        let t: Vec<f64> = rs.iter().map(|r| r.thickness_m).collect();
+        report(&mut f, format!("thickness of {name}"), &t);
+        let req: Vec<f64> = rs.iter().map(|r| r.required_m).collect();
+        report(&mut f, format!("required thickness of {name}"), &req);
+        for (s, r) in rs.iter().enumerate() {
+            if let Some(c) = r.checks.iter().find(|c| !c.required_m.is_finite() || c.margin.is_some_and(|m| m.is_nan())) {
+                let (st, at) = station(s);
+                f.error(at, format!("{name}: criterion {:?} went non-finite (required {} m, margin {:?}) at {st}", c.criterion, c.required_m, c.margin));
+                break;
+            }
+        }
+    }
+    let l = &sizing.loads;
+    report(&mut f, "upper cover compression N".into(), &l.upper.iter().map(|c| c.compression_npm).collect::<Vec<_>>());
+    report(&mut f, "lower cover compression N".into(), &l.lower.iter().map(|c| c.compression_npm).collect::<Vec<_>>());
+    report(&mut f, "front web shear flow q".into(), &l.q_front.iter().map(|q| q.0).collect::<Vec<_>>());
+    report(&mut f, "rear web shear flow q".into(), &l.q_rear.iter().map(|q| q.0).collect::<Vec<_>>());
+    report(&mut f, "rib crushing load F".into(), &l.f_crush.iter().map(|q| q.0).collect::<Vec<_>>());
+    let m = &sizing.mass;
+    for (what, v) in [
+        ("upper cover mass", m.upper_cover_kg),
+        ("lower cover mass", m.lower_cover_kg),
+        ("web mass", m.webs_kg),
+        ("rib mass", m.ribs_kg),
+        ("half-wing box mass", m.half_wing_kg),
+    ] {
+        f.finite(|| origin.sheet("Stations"), what, v);
+    }
+    f.finish().map(|_| ())
+}
