@@ -3,7 +3,15 @@
 use clap::Parser;
 
 fn main() {
-    let cli = wingbox::cli::Cli::parse();
+    let cli = match wingbox::cli::Cli::try_parse() {
+        Ok(cli) => cli,
+        // --help and --version print to stdout and succeed; a usage error exits 1 (DESIGN §7),
+        // not clap's default 2, which wingbox reserves for a negative as-designed margin
+        Err(e) => {
+            let _ = e.print();
+            std::process::exit(if e.use_stderr() { 1 } else { 0 });
+        }
+    };
     match wingbox::commands::run(cli) {
         Ok(code) => std::process::exit(code),
         Err(e) => {
