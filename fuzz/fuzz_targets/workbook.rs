@@ -3,16 +3,7 @@
 //! error, and an accepted model passes validation or gives an error.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use wingbox::input::{aircraft, origin_of, sheets};
+#[path = "readers.rs"]
+mod readers;
 
-fuzz_target!(|data: &[u8]| {
-    if let Ok(set) = sheets::read_workbook_bytes(data, "fuzz.xlsx") {
-        for name in set.names() {
-            let _ = set.table(name);
-        }
-        if let Ok(ac) = aircraft::build_aircraft(&set, "fuzz") {
-            let _ = wingbox::model::validate::validate(&ac, &origin_of(&set));
-        }
-        let _ = wingbox::input::legacy::read_legacy(&set);
-    }
-});
+fuzz_target!(|data: &[u8]| readers::workbook(data));

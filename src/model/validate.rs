@@ -39,6 +39,23 @@ pub const MAX_ALTITUDES: usize = 100;
 /// Most (load case × station) values of one quantity: 50 million (3 quantities × 8 bytes ×
 /// 50 M = 1.2 GB for the per-case loads). Beyond that the run would exhaust memory.
 pub const MAX_CASE_STATIONS: usize = 50_000_000;
+/// Largest length anywhere in the model [m]: 10 km (no aircraft is near; a value beyond is a
+/// unit slip or a pasted serial number, and would overflow the moment integrals).
+pub const MAX_LENGTH_M: f64 = 1e4;
+/// Smallest chord, spar depth, box width, pitch and gauge [m]: 1 µm (below it the section
+/// formulas divide by nearly nothing).
+pub const MIN_LENGTH_M: f64 = 1e-6;
+/// Largest mass anywhere in the model [kg]: a million tonnes.
+pub const MAX_MASS_KG: f64 = 1e9;
+/// Largest speed [m/s]: about Mach 9.
+pub const MAX_SPEED_MPS: f64 = 3000.0;
+/// Largest modulus or strength [Pa]: 10 TPa (diamond is 1.2 TPa).
+pub const MAX_MODULUS_PA: f64 = 1e13;
+/// Smallest modulus or strength [Pa].
+pub const MIN_MODULUS_PA: f64 = 1e3;
+/// Largest magnitude of a coefficient or chord fraction (cl, cm, x_ac, x_cg, k, n) [-].
+pub const MAX_COEFFICIENT: f64 = 1e3;
+
 /// Most errors listed in one report (the rest are counted).
 pub const MAX_LISTED_ERRORS: usize = 25;
 
@@ -96,8 +113,32 @@ impl Findings {
     fn warn(&mut self, location: &Location, message: impl AsRef<str>) {
         self.warnings.push(format!("{location}: {}", message.as_ref()));
     }
+    /// An error when `|v|` exceeds `max` or, when `min > 0`, a non-zero `|v|` is below `min`.
+    /// Returns whether `v` is within the limits (and finite).
+    fn sane(&mut self, location: impl Fn() -> Location, what: &str, v: f64, min: f64, max: f64, unit: &str) -> bool {
+        if !self.finite(&location, what, v) {
+            return false;
+        }
+        if v.abs() > max {
+            self.error_hint(
+                location(),
+                format!("{what} = {} {unit} is beyond any aircraft (|value| ≤ {} {unit} accepted)", g(v), g(max)),
+                "check the value and its unit",
+            );
+            return false;
+        }
+        if min > 0.0 && v != 0.0 && v.abs() < min {
+            self.error_hint(
+                location(),
+                format!("{what} = {} {unit} is too small to analyse (at least {} {unit})", g(v), g(min)),
+                "check the value and its unit",
+            );
+            return false;
+        }
+        true
+    }
     /// An error when `v` is not finite.
-    fn finite(&mut self, location: impl FnOnce() -> Location, what: &str, v: f64) -> bool {
+    fn finite(&mut self, location: impl Fn() -> Location, what: &str, v: f64) -> bool {
         if v.is_finite() {
             true
         } else {
@@ -123,6 +164,15 @@ impl Findings {
     }
 }
 
+/// A number for a message: plain when of ordinary size, else in exponent form.
+fn g(v: f64) -> String {
+    if v != 0.0 && (v.abs() >= 1e7 || v.abs() < 1e-4) {
+        format!("{v:.4e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Check the model `ac` before any analysis. Returns the warnings (to be appended to
 /// `ac.warnings`), or every error found.
 pub fn validate(ac: &Aircraft, origin: &Origin) -> Result<Vec<String>, Error> {
@@ -130,6 +180,11 @@ pub fn validate(ac: &Aircraft, origin: &Origin) -> Result<Vec<String>, Error> {
     sizes(ac, origin, &mut f);
     if !f.errors.is_empty() {
         // nothing else is worth checking on a model too big to analyse
+        return f.finish();
+    }
+    limits(ac, origin, &mut f);
+    if !f.errors.is_empty() {
+        // the checks below compute with the values: only once they are of a sane size
         return f.finish();
     }
     parameters(ac, origin, &mut f);
@@ -187,6 +242,124 @@ fn sizes(ac: &Aircraft, o: &Origin, f: &mut Findings) {
             ),
             "use fewer stations, altitudes or mass cases",
         );
+    }
+}
+
+/// Every number of the model within [`MAX_LENGTH_M`], [`MAX_MASS_KG`], … (and the divisors of
+/// the formulas above their minimums): finite and of a size an aircraft can have.
+fn limits(ac: &Aircraft, o: &Origin, f: &mut Findings) {
+    let (lmin, lmax) = (MIN_LENGTH_M, MAX_LENGTH_M);
+    let p = |name: &'static str| move || o.parameter(name);
+    f.sane(p("span"), "span", ac.span_m, lmin, lmax, "m");
+    f.sane(p("mac"), "mac", ac.mac_m, lmin, lmax, "m");
+    f.sane(p("s_ref"), "s_ref", ac.s_ref_m2, lmin * lmin, lmax * lmax, "m²");
+    f.sane(p("mtow"), "mtow", ac.mtow_kg, 0.0, MAX_MASS_KG, "kg");
+    for (name, v) in [("mzfw", ac.mzfw_kg), ("mlw", ac.mlw_kg)] {
+        if let Some(v) = v {
+            f.sane(p(name), name, v, 0.0, MAX_MASS_KG, "kg");
+        }
+    }
+    for (name, v) in [("vc", ac.speeds.vc_mps), ("vd", ac.speeds.vd_mps), ("va", ac.speeds.va_mps), ("vb", ac.speeds.vb_mps)] {
+        if let Some(v) = v {
+            f.sane(p(name), name, v, 1e-3, MAX_SPEED_MPS, "m/s");
+        }
+    }
+    for (name, v) in [("mc", ac.speeds.mc), ("md", ac.speeds.md)] {
+        if let Some(v) = v {
+            f.sane(p(name), name, v, 1e-4, 10.0, "");
+        }
+    }
+    for (name, v) in [
+        ("cl_alpha", Some(ac.cl_alpha_per_rad)),
+        ("cl_max", Some(ac.cl_max)),
+        ("cl_min", Some(ac.cl_min)),
+        ("n_pos", ac.n_pos),
+        ("n_neg", ac.n_neg),
+        ("k_skin", Some(ac.buckling.k_skin)),
+        ("k_web", Some(ac.buckling.k_web)),
+        ("k_rib", Some(ac.buckling.k_rib)),
+    ] {
+        if let Some(v) = v {
+            f.sane(p(name), name, v, 0.0, MAX_COEFFICIENT, "");
+        }
+    }
+    f.sane(p("stringer_pitch"), "stringer_pitch", ac.stiffening.stringer_pitch_m, lmin, lmax, "m");
+    f.sane(p("rib_pitch"), "rib_pitch", ac.stiffening.rib_pitch_m, lmin, lmax, "m");
+    f.sane(p("stringer_area"), "stringer_area", ac.stiffening.stringer_area_m2, 0.0, 1.0, "m²");
+    if let Some(w) = ac.stiffening.web_stiffener_pitch_m {
+        f.sane(p("web_stiffener_pitch"), "web_stiffener_pitch", w, lmin, lmax, "m");
+    }
+    for (name, v) in [("min_gauge_skin", ac.min_gauge.skin_m), ("min_gauge_web", ac.min_gauge.web_m), ("min_gauge_rib", ac.min_gauge.rib_m)] {
+        f.sane(p(name), name, v, lmin, 1.0, "m");
+    }
+    let gauges = o.sheet("Gauges");
+    for v in ac.gauges.skin_m.iter().chain(&ac.gauges.web_m).chain(&ac.gauges.rib_m) {
+        f.sane(|| gauges.clone(), "a standard gauge", *v, lmin, 1.0, "m");
+    }
+    for &h in &ac.altitudes_m {
+        f.sane(p("altitudes"), "an altitude", h, 0.0, 1e5, "m");
+    }
+    for (param, m) in [
+        ("skin_material", &ac.materials.skin),
+        ("spar_material", &ac.materials.spar),
+        ("rib_material", &ac.materials.rib),
+        ("stringer_material", &ac.materials.stringer),
+    ] {
+        let at = || o.parameter(param);
+        for (what, v) in [("E", m.e_pa), ("G", m.g_pa), ("Fty", m.fty_pa), ("Ftu", m.ftu_pa), ("Fcy", m.fcy_pa), ("Fsu", m.fsu_pa)] {
+            f.sane(at, &format!("material '{}': {what}", m.name), v, MIN_MODULUS_PA, MAX_MODULUS_PA, "Pa");
+        }
+        f.sane(at, &format!("material '{}': density", m.name), m.density_kg_m3, 1e-3, 1e5, "kg/m³");
+    }
+    for st in &ac.stations {
+        let at = || o.station_row(st.source_row);
+        let mut ok = f.sane(at, "y", st.y_m, 0.0, lmax, "m");
+        ok &= f.sane(at, "chord", st.chord_m, lmin, lmax, "m");
+        ok &= f.sane(at, "x_le", st.x_le_m, 0.0, lmax, "m");
+        ok &= f.sane(at, "h_front", st.h_front_m, lmin, lmax, "m");
+        ok &= f.sane(at, "h_rear", st.h_rear_m, lmin, lmax, "m");
+        ok &= f.sane(at, "mass per span", st.mass_kg_per_m, 0.0, MAX_MASS_KG, "kg/m");
+        for (what, v) in [("cl", st.cl), ("cm", st.cm), ("x_ac", st.x_ac_frac), ("x_cg", st.x_cg_frac)] {
+            ok &= f.sane(at, what, v, 0.0, MAX_COEFFICIENT, "");
+        }
+        for (what, v) in [
+            ("t_skin_upper", st.design.t_skin_upper_m),
+            ("t_skin_lower", st.design.t_skin_lower_m),
+            ("t_web_front", st.design.t_web_front_m),
+            ("t_web_rear", st.design.t_web_rear_m),
+            ("t_rib", st.design.t_rib_m),
+        ] {
+            if let Some(v) = v {
+                ok &= f.sane(at, what, v, lmin, 1.0, "m");
+            }
+        }
+        if !ok && f.errors.len() > MAX_LISTED_ERRORS {
+            return;
+        }
+    }
+    let fuel = o.sheet("Fuel");
+    for t in &ac.tanks {
+        let at = || fuel.clone();
+        f.sane(at, &format!("tank '{}': y_start", t.name), t.y_start_m, 0.0, lmax, "m");
+        f.sane(at, &format!("tank '{}': y_end", t.name), t.y_end_m, 0.0, lmax, "m");
+        f.sane(at, &format!("tank '{}': capacity", t.name), t.capacity_kg, 0.0, MAX_MASS_KG, "kg");
+    }
+    let pms = o.sheet("PointMasses");
+    for pm in &ac.point_masses {
+        let at = || pms.clone();
+        f.sane(at, &format!("point mass '{}': y", pm.name), pm.y_m, 0.0, lmax, "m");
+        f.sane(at, &format!("point mass '{}': x", pm.name), pm.x_m, 0.0, lmax, "m");
+        f.sane(at, &format!("point mass '{}': mass", pm.name), pm.mass_kg, 0.0, MAX_MASS_KG, "kg");
+    }
+    let mcs = o.sheet("MassCases");
+    for mc in &ac.mass_cases {
+        f.sane(|| mcs.clone(), &format!("mass case '{}': mass", mc.name), mc.mass_kg, 0.0, MAX_MASS_KG, "kg");
+    }
+    let lcs = o.sheet("LoadCases");
+    for c in &ac.explicit_cases {
+        let at = || lcs.clone();
+        f.sane(at, &format!("load case '{}': n", c.id), c.n, 0.0, MAX_COEFFICIENT, "");
+        f.sane(at, &format!("load case '{}': v", c.id), c.v_eas_mps, 1e-3, MAX_SPEED_MPS, "m/s");
     }
 }
 
@@ -289,8 +462,10 @@ fn parameters(ac: &Aircraft, o: &Origin, f: &mut Findings) {
         let ratio = area / ac.s_ref_m2;
         if area.is_finite() && ratio.is_finite() && !(0.5..=2.0).contains(&ratio) {
             f.warn(&p("s_ref"), format!(
-                "the stations' planform area 2∫c dy = {area:.4} m² is {ratio:.3} × s_ref = {} m²: check the chord and y units",
-                ac.s_ref_m2
+                "the stations' planform area 2∫c dy = {} m² is {} × s_ref = {} m²: check the chord and y units",
+                g(area),
+                g(ratio),
+                g(ac.s_ref_m2)
             ));
         }
     }

@@ -1,0 +1,607 @@
+//! Builds the bad-input corpus `tests/bad_inputs/` (workbooks with rust_xlsxwriter and the zip
+//! crate, CSV folders and importer files as text and bytes). The files are committed; rebuild
+//! them with
+//!
+//!     WINGBOX_REGENERATE=1 cargo test --test bad_input_generate
+//!
+//! Without the variable the test only checks that every file it would write exists, so a
+//! corpus entry cannot be forgotten. `tests/bad_input_corpus.rs` runs wingbox on each.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use rust_xlsxwriter::{ExcelDateTime, Format, Formula, Workbook};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_inputs")
+}
+
+/// A cell of a generated sheet.
+#[derive(Clone)]
+enum C {
+    N(f64),
+    S(&'static str),
+    /// A formula with its cached error result.
+    FormulaError(&'static str, &'static str),
+    Date,
+    Bool(bool),
+    Empty,
+}
+
+type Sheet = (&'static str, Vec<Vec<C>>);
+
+fn aircraft_rows() -> Vec<Vec<C>> {
+    use C::*;
+    vec![
+        vec![S("parameter"), S("value"), S("unit")],
+        vec![S("name"), S("Bad"), Empty],
+        vec![S("mtow"), N(5000.0), S("kg")],
+        vec![S("s_ref"), N(40.0), S("m2")],
+        vec![S("span"), N(20.0), S("m")],
+        vec![S("vc"), N(100.0), S("m/s")],
+        vec![S("cl_max"), N(1.4), S("-")],
+        vec![S("stringer_pitch"), N(0.15), S("m")],
+        vec![S("stringer_area"), N(100.0), S("mm2")],
+        vec![S("rib_pitch"), N(0.5), S("m")],
+    ]
+}
+
+fn stations_rows() -> Vec<Vec<C>> {
+    use C::*;
+    let mut rows = vec![vec![S("y [m]"), S("chord [m]"), S("cl [-]"), S("h_front [m]"), S("h_rear [m]")]];
+    for y in [0.0, 5.0, 10.0] {
+        rows.push(vec![N(y), N(2.0), N(0.5), N(0.24), N(0.24)]);
+    }
+    rows
+}
+
+fn good() -> Vec<Sheet> {
+    vec![("Aircraft", aircraft_rows()), ("Stations", stations_rows())]
+}
+
+/// `good()` with cell (row, col) of `sheet` replaced (rows and columns 0-based).
+fn with_cell(sheet: &str, row: usize, col: usize, c: C) -> Vec<Sheet> {
+    let mut s = good();
+    for (name, rows) in &mut s {
+        if *name == sheet {
+            while rows.len() <= row {
+                rows.push(vec![]);
+            }
+            while rows[row].len() <= col {
+                rows[row].push(C::Empty);
+            }
+            rows[row][col] = c.clone();
+        }
+    }
+    s
+}
+
+/// `good()` with a parameter value changed (or added).
+fn with_param(name: &'static str, value: C) -> Vec<Sheet> {
+    let mut s = good();
+    let rows = &mut s[0].1;
+    match rows.iter().position(|r| matches!(r.first(), Some(C::S(n)) if *n == name)) {
+        Some(i) => rows[i][1] = value,
+        None => rows.push(vec![C::S(name), value, C::Empty]),
+    }
+    s
+}
+
+fn write_xlsx(path: &Path, sheets: &[Sheet], merge: Option<(&str, u32, u16, u16, &str)>) {
+    let mut wb = Workbook::new();
+    let date = Format::new().set_num_format("yyyy-mm-dd");
+    for (name, rows) in sheets {
+        let ws = wb.add_worksheet();
+        ws.set_name(*name).unwrap();
+        for (r, row) in rows.iter().enumerate() {
+            for (c, cell) in row.iter().enumerate() {
+                let (r, c) = (r as u32, c as u16);
+                match cell {
+                    C::N(v) => {
+                        ws.write_number(r, c, *v).unwrap();
+                    }
+                    C::S(s) => {
+                        ws.write_string(r, c, *s).unwrap();
+                    }
+                    C::FormulaError(f, res) => {
+                        ws.write_formula(r, c, Formula::new(*f).set_result(*res)).unwrap();
+                    }
+                    C::Date => {
+                        let d = ExcelDateTime::from_ymd(2024, 3, 5).unwrap();
+                        ws.write_datetime_with_format(r, c, &d, &date).unwrap();
+                    }
+                    C::Bool(b) => {
+                        ws.write_boolean(r, c, *b).unwrap();
+                    }
+                    C::Empty => {}
+                }
+            }
+        }
+        if let Some((sheet, row, c0, c1, text)) = merge {
+            if sheet == *name {
+                ws.merge_range(row, c0, row, c1, text, &Format::new()).unwrap();
+            }
+        }
+    }
+    wb.save(path).unwrap();
+}
+
+fn csv_text(rows: &[Vec<C>], delim: &str, decimal_comma: bool) -> String {
+    let mut out = String::new();
+    for row in rows {
+        let cells: Vec<String> = row
+            .iter()
+            .map(|c| match c {
+                C::N(v) => {
+                    let s = format!("{v}");
+                    if decimal_comma { s.replace('.', ",") } else { s }
+                }
+                C::S(s) => s.to_string(),
+                C::FormulaError(_, r) => r.to_string(),
+                C::Date => "2024-03-05".into(),
+                C::Bool(b) => if *b { "TRUE".into() } else { "FALSE".into() },
+                C::Empty => String::new(),
+            })
+            .collect();
+        out.push_str(&cells.join(delim));
+        out.push('\n');
+    }
+    out
+}
+
+fn write_csv_folder(dir: &Path, sheets: &[Sheet], delim: &str, decimal_comma: bool) {
+    std::fs::create_dir_all(dir).unwrap();
+    for (name, rows) in sheets {
+        std::fs::write(dir.join(format!("{name}.csv")), csv_text(rows, delim, decimal_comma)).unwrap();
+    }
+}
+
+fn write_zip(path: &Path, parts: &[(&str, Vec<u8>)]) {
+    let f = std::fs::File::create(path).unwrap();
+    let mut z = zip::ZipWriter::new(f);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .compression_level(Some(9))
+        .large_file(true);
+    for (name, bytes) in parts {
+        z.start_file(*name, opts).unwrap();
+        z.write_all(bytes).unwrap();
+    }
+    z.finish().unwrap();
+}
+
+/// A minimal OpenDocument spreadsheet with the given sheets (text and numbers).
+fn ods_bytes(sheets: &[Sheet]) -> Vec<(&'static str, Vec<u8>)> {
+    let mut body = String::new();
+    for (name, rows) in sheets {
+        body.push_str(&format!("<table:table table:name=\"{name}\">"));
+        for row in rows {
+            body.push_str("<table:table-row>");
+            for c in row {
+                match c {
+                    C::N(v) => body.push_str(&format!(
+                        "<table:table-cell office:value-type=\"float\" office:value=\"{v}\"><text:p>{v}</text:p></table:table-cell>"
+                    )),
+                    C::S(s) => body.push_str(&format!("<table:table-cell office:value-type=\"string\"><text:p>{s}</text:p></table:table-cell>")),
+                    _ => body.push_str("<table:table-cell/>"),
+                }
+            }
+            body.push_str("</table:table-row>");
+        }
+        body.push_str("</table:table>");
+    }
+    let content = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\
+<office:document-content xmlns:office=\"urn:oasis:names:tc:opendocument:xmlns:office:1.0\" \
+xmlns:table=\"urn:oasis:names:tc:opendocument:xmlns:table:1.0\" xmlns:text=\"urn:oasis:names:tc:opendocument:xmlns:text:1.0\" office:version=\"1.2\">\
+<office:body><office:spreadsheet>{body}</office:spreadsheet></office:body></office:document-content>"
+    );
+    let manifest = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\
+<manifest:manifest xmlns:manifest=\"urn:oasis:names:tc:opendocument:xmlns:manifest:1.0\" manifest:version=\"1.2\">\
+<manifest:file-entry manifest:full-path=\"/\" manifest:media-type=\"application/vnd.oasis.opendocument.spreadsheet\"/>\
+<manifest:file-entry manifest:full-path=\"content.xml\" manifest:media-type=\"text/xml\"/></manifest:manifest>";
+    vec![
+        ("mimetype", b"application/vnd.oasis.opendocument.spreadsheet".to_vec()),
+        ("META-INF/manifest.xml", manifest.as_bytes().to_vec()),
+        ("content.xml", content.into_bytes()),
+    ]
+}
+
+/// Deterministic pseudo-random bytes (xorshift), so regenerated files are identical.
+fn random_bytes(n: usize, seed: u64) -> Vec<u8> {
+    let mut x = seed;
+    (0..n)
+        .map(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 24) as u8
+        })
+        .collect()
+}
+
+fn sample(name: &str) -> Vec<u8> {
+    std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/samples").join(name)).unwrap()
+}
+
+/// Every corpus entry: relative path and how to write it.
+fn entries() -> Vec<(&'static str, Box<dyn Fn(&Path)>)> {
+    use C::*;
+    let mut v: Vec<(&'static str, Box<dyn Fn(&Path)>)> = Vec::new();
+    macro_rules! xlsx {
+        ($name:expr, $sheets:expr) => {
+            v.push(($name, Box::new(move |p: &Path| write_xlsx(p, &$sheets, None))));
+        };
+    }
+    // --- workbooks (.xlsx)
+    xlsx!("xlsx/good.xlsx", good());
+    xlsx!("xlsx/missing_stations_sheet.xlsx", vec![("Aircraft", aircraft_rows())]);
+    xlsx!("xlsx/misspelt_stations_sheet.xlsx", vec![("Aircraft", aircraft_rows()), ("Statons", stations_rows())]);
+    xlsx!("xlsx/empty_stations_sheet.xlsx", vec![("Aircraft", aircraft_rows()), ("Stations", vec![])]);
+    xlsx!("xlsx/missing_chord_column.xlsx", with_cell("Stations", 0, 1, S("chrd [m]")));
+    xlsx!("xlsx/duplicated_header.xlsx", with_cell("Stations", 0, 4, S("h_front [m]")));
+    xlsx!("xlsx/text_in_number.xlsx", with_cell("Stations", 2, 1, S("two")));
+    xlsx!("xlsx/comma_decimal.xlsx", with_cell("Stations", 2, 1, S("2,5")));
+    xlsx!("xlsx/unit_in_cell.xlsx", with_cell("Stations", 2, 1, S("2.5 m")));
+    xlsx!("xlsx/div0_formula.xlsx", with_cell("Stations", 3, 2, FormulaError("=1/0", "#DIV/0!")));
+    xlsx!("xlsx/date_in_number.xlsx", with_cell("Stations", 2, 1, Date));
+    xlsx!("xlsx/bool_in_number.xlsx", with_cell("Stations", 2, 3, Bool(true)));
+    xlsx!("xlsx/huge_number.xlsx", with_cell("Stations", 2, 1, N(1e300)));
+    xlsx!("xlsx/huge_number_overflows_unit.xlsx", {
+        let mut s = with_cell("Stations", 0, 1, S("chord [km]"));
+        s[1].1[2][1] = N(1e306);
+        s
+    });
+    xlsx!("xlsx/negative_chord.xlsx", with_cell("Stations", 2, 1, N(-2.0)));
+    xlsx!("xlsx/zero_depth_tip.xlsx", with_cell("Stations", 3, 3, N(0.0)));
+    xlsx!("xlsx/y_not_increasing.xlsx", with_cell("Stations", 3, 0, N(5.0)));
+    xlsx!("xlsx/station_beyond_tip.xlsx", with_cell("Stations", 3, 0, N(12.0)));
+    xlsx!("xlsx/one_station.xlsx", vec![("Aircraft", aircraft_rows()), ("Stations", stations_rows()[..2].to_vec())]);
+    xlsx!("xlsx/spar_deeper_than_chord.xlsx", with_cell("Stations", 2, 3, N(240.0)));
+    xlsx!("xlsx/unknown_unit.xlsx", with_cell("Stations", 0, 1, S("chord [furlong]")));
+    xlsx!("xlsx/value_without_header.xlsx", with_cell("Stations", 2, 6, N(7.0)));
+    xlsx!("xlsx/merged_header.xlsx", {
+        let mut s = good();
+        // the header 'h_front [m]' merged over D1:E1 leaves E1 empty: h_rear values are headerless
+        s[1].1[0][4] = Empty;
+        s
+    });
+    v.push((
+        "xlsx/merged_header_cells.xlsx",
+        Box::new(|p: &Path| {
+            let mut s = good();
+            s[1].1[0][3] = Empty;
+            s[1].1[0][4] = Empty;
+            write_xlsx(p, &s, Some(("Stations", 0, 3, 4, "h_front [m]")))
+        }),
+    ));
+    xlsx!("xlsx/mzfw_above_mtow.xlsx", with_param("mzfw", N(6000.0)));
+    xlsx!("xlsx/negative_mtow.xlsx", with_param("mtow", N(-5000.0)));
+    xlsx!("xlsx/misspelt_parameter.xlsx", {
+        let mut s = good();
+        s[0].1[4][0] = S("spam");
+        s
+    });
+    xlsx!("xlsx/missing_span.xlsx", {
+        let mut s = good();
+        s[0].1.remove(4);
+        s
+    });
+    xlsx!("xlsx/rear_spar_ahead_of_front.xlsx", {
+        let mut s = with_param("front_spar", N(0.6));
+        s[0].1.push(vec![S("rear_spar"), N(0.3), S("-")]);
+        s
+    });
+    xlsx!("xlsx/front_spar_at_leading_edge_tc.xlsx", {
+        let mut s = with_param("front_spar", N(0.0));
+        s[1].1 = vec![vec![S("y [m]"), S("chord [m]"), S("cl [-]"), S("t_c [-]")]];
+        for y in [0.0, 5.0, 10.0] {
+            s[1].1.push(vec![N(y), N(2.0), N(0.5), N(0.12)]);
+        }
+        s
+    });
+    xlsx!("xlsx/vd_below_vc.xlsx", with_param("vd", N(90.0)));
+    xlsx!("xlsx/stall_above_cruise.xlsx", with_param("vc", N(20.0)));
+    xlsx!("xlsx/va_below_stall.xlsx", with_param("va", N(10.0)));
+    xlsx!("xlsx/altitude_out_of_range.xlsx", with_param("altitudes", S("0, 30000")));
+    xlsx!("xlsx/nu_out_of_range.xlsx", {
+        let mut s = with_param("skin_material", S("Foam"));
+        s.push((
+            "Materials",
+            vec![
+                vec![S("name"), S("E [GPa]"), S("nu [-]"), S("density [kg/m3]"), S("Fty [MPa]"), S("Ftu [MPa]")],
+                vec![S("Foam"), N(70.0), N(0.7), N(2700.0), N(300.0), N(400.0)],
+            ],
+        ));
+        s
+    });
+    xlsx!("xlsx/strength_above_modulus.xlsx", {
+        let mut s = with_param("skin_material", S("Slip"));
+        s.push((
+            "Materials",
+            vec![
+                vec![S("name"), S("E [MPa]"), S("nu [-]"), S("density [kg/m3]"), S("Fty [GPa]"), S("Ftu [GPa]")],
+                vec![S("Slip"), N(70.0), N(0.33), N(2700.0), N(300.0), N(400.0)],
+            ],
+        ));
+        s
+    });
+    xlsx!("xlsx/tank_beyond_tip.xlsx", {
+        let mut s = good();
+        s.push((
+            "Fuel",
+            vec![vec![S("tank"), S("y_start [m]"), S("y_end [m]"), S("capacity [kg]")], vec![S("inner"), N(1.0), N(15.0), N(500.0)]],
+        ));
+        s
+    });
+    xlsx!("xlsx/point_mass_outside_span.xlsx", {
+        let mut s = good();
+        s.push(("PointMasses", vec![vec![S("name"), S("y [m]"), S("mass [kg]")], vec![S("engine"), N(-1.0), N(500.0)]]));
+        s
+    });
+    xlsx!("xlsx/fuel_above_mass.xlsx", {
+        let mut s = good();
+        s.push((
+            "Fuel",
+            vec![vec![S("tank"), S("y_start [m]"), S("y_end [m]"), S("capacity [kg]")], vec![S("inner"), N(0.0), N(8.0), N(4000.0)]],
+        ));
+        s
+    });
+    xlsx!("xlsx/fill_above_one.xlsx", {
+        let mut s = good();
+        s.push((
+            "Fuel",
+            vec![vec![S("tank"), S("y_start [m]"), S("y_end [m]"), S("capacity [kg]")], vec![S("inner"), N(0.0), N(8.0), N(400.0)]],
+        ));
+        s.push(("MassCases", vec![vec![S("case"), S("mass [kg]"), S("fuel [-]")], vec![S("MTOW"), N(5000.0), N(1.5)]]));
+        s
+    });
+    xlsx!("xlsx/mass_case_above_mtow.xlsx", {
+        let mut s = good();
+        s.push(("MassCases", vec![vec![S("case"), S("mass [kg]")], vec![S("Heavy"), N(9000.0)]]));
+        s
+    });
+    xlsx!("xlsx/too_many_stations.xlsx", {
+        let mut s = good();
+        let mut rows = vec![stations_rows()[0].clone()];
+        for i in 0..100_001 {
+            rows.push(vec![N(i as f64 * 1e-4), N(2.0), N(0.5), N(0.24), N(0.24)]);
+        }
+        s[1].1 = rows;
+        s
+    });
+    xlsx!("xlsx/stray_far_cell.xlsx", {
+        let mut s = good();
+        let mut rows = s[1].1.clone();
+        rows.resize(1_048_000, vec![]);
+        let mut far = vec![Empty; 16_000];
+        far[15_999] = S("x");
+        rows.push(far);
+        s[1].1 = rows;
+        s
+    });
+    // --- other workbook containers and non-workbooks
+    v.push(("xlsx/random_bytes.xlsx", Box::new(|p: &Path| std::fs::write(p, random_bytes(4096, 0x9E37_79B9_7F4A_7C15)).unwrap())));
+    v.push(("xlsx/empty_file.xlsx", Box::new(|p: &Path| std::fs::write(p, b"").unwrap())));
+    v.push(("xlsx/csv_renamed.xlsx", Box::new(|p: &Path| std::fs::write(p, csv_text(&stations_rows(), ",", false)).unwrap())));
+    v.push((
+        "xlsx/truncated.xlsx",
+        Box::new(|p: &Path| {
+            let tmp = p.with_extension("tmp.xlsx");
+            write_xlsx(&tmp, &good(), None);
+            let b = std::fs::read(&tmp).unwrap();
+            std::fs::remove_file(&tmp).unwrap();
+            std::fs::write(p, &b[..b.len() / 2]).unwrap();
+        }),
+    ));
+    v.push((
+        "xlsx/zip_without_workbook.xlsx",
+        Box::new(|p: &Path| write_zip(p, &[("hello.txt", b"not a workbook".to_vec())])),
+    ));
+    v.push((
+        "xlsx/zip_bomb.xlsx",
+        Box::new(|p: &Path| {
+            // a real xlsx skeleton whose one sheet inflates to 600 MB of cells
+            let tmp = p.with_extension("tmp.xlsx");
+            write_xlsx(&tmp, &good(), None);
+            let b = std::fs::read(&tmp).unwrap();
+            std::fs::remove_file(&tmp).unwrap();
+            let mut src = zip::ZipArchive::new(std::io::Cursor::new(b)).unwrap();
+            let mut parts: Vec<(String, Vec<u8>)> = Vec::new();
+            for i in 0..src.len() {
+                let mut f = src.by_index(i).unwrap();
+                let mut data = Vec::new();
+                std::io::Read::read_to_end(&mut f, &mut data).unwrap();
+                parts.push((String::from_utf8_lossy(f.name_raw()).into_owned(), data));
+            }
+            let f = std::fs::File::create(p).unwrap();
+            let mut z = zip::ZipWriter::new(f);
+            let opts = zip::write::SimpleFileOptions::default()
+                .compression_method(zip::CompressionMethod::Deflated)
+                .compression_level(Some(9))
+                .large_file(true);
+            for (name, data) in parts {
+                z.start_file(name.as_str(), opts).unwrap();
+                if name == "xl/worksheets/sheet2.xml" {
+                    let row = format!("<row>{}</row>", "<c><v>1</v></c>".repeat(1000));
+                    z.write_all(b"<?xml version=\"1.0\" encoding=\"UTF-8\"?><worksheet xmlns=\"http://schemas.openxmlformats.org/spreadsheetml/2006/main\"><sheetData>").unwrap();
+                    for _ in 0..(600 << 20) / row.len() {
+                        z.write_all(row.as_bytes()).unwrap();
+                    }
+                    z.write_all(b"</sheetData></worksheet>").unwrap();
+                } else {
+                    z.write_all(&data).unwrap();
+                }
+            }
+            z.finish().unwrap();
+        }),
+    ));
+    // --- OpenDocument
+    v.push(("ods/good.ods", Box::new(|p: &Path| write_zip(p, &ods_bytes(&good())))));
+    v.push(("ods/text_in_number.ods", Box::new(|p: &Path| write_zip(p, &ods_bytes(&with_cell("Stations", 3, 2, S("high")))))));
+    v.push(("ods/missing_aircraft_sheet.ods", Box::new(|p: &Path| write_zip(p, &ods_bytes(&[("Stations", stations_rows())])))));
+    v.push(("ods/truncated.ods", Box::new(|p: &Path| {
+        let tmp = p.with_extension("tmp.ods");
+        write_zip(&tmp, &ods_bytes(&good()));
+        let b = std::fs::read(&tmp).unwrap();
+        std::fs::remove_file(&tmp).unwrap();
+        std::fs::write(p, &b[..b.len() * 2 / 3]).unwrap();
+    })));
+    // --- CSV folders
+    macro_rules! csv {
+        ($name:expr, $sheets:expr) => {
+            csv!($name, $sheets, ",", false)
+        };
+        ($name:expr, $sheets:expr, $d:expr, $dc:expr) => {
+            v.push(($name, Box::new(move |p: &Path| write_csv_folder(p, &$sheets, $d, $dc))));
+        };
+    }
+    csv!("csv/good", good());
+    csv!("csv/missing_stations", vec![("Aircraft", aircraft_rows())]);
+    csv!("csv/text_in_number", with_cell("Stations", 2, 1, S("two")));
+    csv!("csv/decimal_comma_semicolon", good(), ";", true);
+    csv!("csv/decimal_comma_comma_delimited", with_cell("Stations", 2, 1, S("\"2,5\"")));
+    csv!("csv/wrong_delimiter_pipe", good(), "|", false);
+    csv!("csv/duplicated_header", with_cell("Stations", 0, 2, S("Chord [m]")));
+    csv!("csv/near_miss_header", with_cell("Stations", 0, 0, S("yy [m]")));
+    csv!("csv/negative_mass", {
+        let mut s = with_cell("Stations", 0, 5, S("mass [kg/m]"));
+        for r in 1..4 {
+            s[1].1[r].push(N(-3.0));
+        }
+        s
+    });
+    csv!("csv/nan_text", with_cell("Stations", 2, 2, S("NaN")));
+    csv!("csv/infinite_text", with_cell("Stations", 2, 2, S("inf")));
+    csv!("csv/huge_exponent", with_cell("Stations", 2, 2, S("1e400")));
+    csv!("csv/rows_after_blank", {
+        let mut s = good();
+        s[1].1.push(vec![]);
+        s[1].1.push(vec![N(20.0), N(1.0), N(0.5), N(0.1), N(0.1)]);
+        s
+    });
+    v.push(("csv/latin1_encoding", Box::new(|p: &Path| {
+        write_csv_folder(p, &good(), ",", false);
+        let mut b = std::fs::read(p.join("Stations.csv")).unwrap();
+        b.extend_from_slice(b"10,2,0.5,0.24,0.24 \xB0\n");
+        std::fs::write(p.join("Stations.csv"), b).unwrap();
+    })));
+    v.push(("csv/empty_stations_file", Box::new(|p: &Path| {
+        write_csv_folder(p, &good(), ",", false);
+        std::fs::write(p.join("Stations.csv"), b"").unwrap();
+    })));
+    v.push(("csv/unbalanced_quote", Box::new(|p: &Path| {
+        write_csv_folder(p, &good(), ",", false);
+        std::fs::write(p.join("Stations.csv"), "y [m],chord [m],cl [-],h_front [m],h_rear [m]\n0,\"2,0.5,0.24,0.24\n5,2,0.5,0.24,0.24\n").unwrap();
+    })));
+    v.push(("csv/single_csv_file.csv", Box::new(|p: &Path| std::fs::write(p, csv_text(&stations_rows(), ",", false)).unwrap())));
+    // --- importer files (library readers)
+    v.push(("aero/empty.lod", Box::new(|p: &Path| std::fs::write(p, b"").unwrap())));
+    v.push(("aero/random_bytes.lod", Box::new(|p: &Path| std::fs::write(p, random_bytes(2048, 7)).unwrap())));
+    v.push(("aero/truncated.lod", Box::new(|p: &Path| {
+        let b = sample("openvsp_hershey_panel_v6.lod");
+        std::fs::write(p, &b[..b.len() / 3]).unwrap()
+    })));
+    v.push(("aero/text_in_number.lod", Box::new(|p: &Path| {
+        let t = String::from_utf8(sample("openvsp_hershey_panel_v6.lod")).unwrap();
+        // damage the first number of the first data row of the wing table
+        let mut out = Vec::new();
+        let mut done = false;
+        let mut in_table = false;
+        for line in t.lines() {
+            let trimmed = line.trim_start();
+            if !done && in_table && trimmed.chars().next().is_some_and(|c| c.is_ascii_digit()) {
+                let toks: Vec<&str> = line.split_whitespace().collect();
+                let mut toks: Vec<String> = toks.iter().map(|s| s.to_string()).collect();
+                if toks.len() > 3 {
+                    toks[3] = "abc".into();
+                }
+                out.push(toks.join(" "));
+                done = true;
+                continue;
+            }
+            if trimmed.starts_with("Wing") {
+                in_table = true;
+            }
+            out.push(line.to_string());
+        }
+        std::fs::write(p, out.join("\n")).unwrap()
+    })));
+    v.push(("aero/history_not_lod.history", Box::new(|p: &Path| std::fs::write(p, sample("jarc99_valcs1_vlm_v6.history")).unwrap())));
+    v.push(("aero/xflr5_truncated.txt", Box::new(|p: &Path| {
+        let b = sample("xflr5_v661_DA62_MainWing_a=0.00_v=87.97ms.txt");
+        let t = String::from_utf8_lossy(&b);
+        let cut: Vec<&str> = t.lines().take_while(|l| !l.contains("y-span")).collect();
+        std::fs::write(p, cut.join("\n") + "\n").unwrap()
+    })));
+    v.push(("aero/xflr5_decimal_comma.txt", Box::new(|p: &Path| {
+        let t = String::from_utf8_lossy(&sample("xflr5_v661_DA62_MainWing_a=0.00_v=87.97ms.txt")).into_owned();
+        let mut seen = false;
+        let out: Vec<String> = t
+            .lines()
+            .map(|l| {
+                if seen && l.trim_start().starts_with(|c: char| c == '-' || c.is_ascii_digit()) {
+                    l.replacen('.', ",", 1)
+                } else {
+                    if l.contains("y-span") {
+                        seen = true;
+                    }
+                    l.to_string()
+                }
+            })
+            .collect();
+        std::fs::write(p, out.join("\n") + "\n").unwrap()
+    })));
+    v.push(("aero/avl_truncated.fs", Box::new(|p: &Path| {
+        let b = sample("avl_openvsp_Hershey_AR10_AVL.fs.dat");
+        std::fs::write(p, &b[..b.len() / 2]).unwrap()
+    })));
+    v.push(("aero/avl_nan.fs", Box::new(|p: &Path| {
+        let t = String::from_utf8_lossy(&sample("avl_openvsp_Hershey_AR10_AVL.fs.dat")).into_owned();
+        std::fs::write(p, t.replacen("0.0", "NaN", 40)).unwrap()
+    })));
+    v.push(("aero/airfoil_one_point.dat", Box::new(|p: &Path| std::fs::write(p, "BROKEN FOIL\n1.0 0.0\n").unwrap())));
+    v.push(("aero/airfoil_text_in_number.dat", Box::new(|p: &Path| {
+        let t = String::from_utf8_lossy(&sample("airfoil_e205_Selig.dat")).into_owned();
+        let mut lines: Vec<String> = t.lines().map(str::to_string).collect();
+        if lines.len() > 5 {
+            lines[5] = "0.5 zero".into();
+        }
+        std::fs::write(p, lines.join("\n") + "\n").unwrap()
+    })));
+    v.push(("aero/airfoil_utf16.dat", Box::new(|p: &Path| {
+        let t = String::from_utf8_lossy(&sample("airfoil_e205_Selig.dat")).into_owned();
+        let mut b = vec![0xFF, 0xFE];
+        for u in t.encode_utf16() {
+            b.extend_from_slice(&u.to_le_bytes());
+        }
+        std::fs::write(p, b).unwrap()
+    })));
+    v.push(("aero/degengeom_missing_columns.csv", Box::new(|p: &Path| {
+        let t = String::from_utf8_lossy(&sample("jarc99_valcs1_wing_DegenGeom.csv")).into_owned();
+        let cut: Vec<&str> = t.lines().take(12).collect();
+        std::fs::write(p, cut.join("\n") + "\n").unwrap()
+    })));
+    v.push(("aero/degengeom_empty.csv", Box::new(|p: &Path| std::fs::write(p, b"\n\n").unwrap())));
+    v.push(("aero/degengeom_random.csv", Box::new(|p: &Path| std::fs::write(p, random_bytes(3000, 99)).unwrap())));
+    v
+}
+
+#[test]
+fn bad_input_corpus_is_generated() {
+    let regenerate = std::env::var_os("WINGBOX_REGENERATE").is_some();
+    let mut missing = Vec::new();
+    for (rel, write) in entries() {
+        let path = root().join(rel);
+        if regenerate {
+            if path.is_dir() {
+                std::fs::remove_dir_all(&path).unwrap();
+            }
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            write(&path);
+        } else if !path.exists() {
+            missing.push(rel);
+        }
+    }
+    assert!(missing.is_empty(), "run WINGBOX_REGENERATE=1 cargo test --test bad_input_generate; missing: {missing:?}");
+}
