@@ -802,6 +802,15 @@ pub fn read_aero(bytes: &[u8], file: &str, options: &AeroOptions) -> Result<Span
 
 /// [`read_aero`] on a file path.
 pub fn read_aero_file(path: &Path, options: &AeroOptions) -> Result<SpanwiseAero, Error> {
+    let meta = std::fs::metadata(path).map_err(|e| Error::Io { path: path.display().to_string(), source: e })?;
+    let max = crate::input::sheets::MAX_INPUT_BYTES;
+    if meta.len() > max {
+        return Err(file_error(
+            &path.display().to_string(),
+            format!("file is {} MB; wingbox reads input files up to {} MB", meta.len() >> 20, max >> 20),
+        )
+        .into());
+    }
     let bytes = std::fs::read(path).map_err(|e| Error::Io { path: path.display().to_string(), source: e })?;
     Ok(read_aero(&bytes, &path.display().to_string(), options)?)
 }

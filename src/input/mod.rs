@@ -59,6 +59,7 @@ pub fn origin_of(sheets: &SheetSet) -> validate::Origin {
     let mut origin = validate::Origin { file: sheets.display_name.clone(), ..Default::default() };
     if let Ok(Some(t)) = sheets.table("Stations") {
         origin.stations_file = t.file.clone();
+        origin.stations_columns = t.columns.iter().map(|c| (c.key.clone(), c.index)).collect();
     }
     if let Ok(Some(t)) = sheets.table("Aircraft") {
         origin.aircraft_file = t.file.clone();

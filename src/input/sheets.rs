@@ -439,6 +439,19 @@ pub fn parse_csv_bytes(bytes: &[u8], display: &str) -> Result<Vec<Vec<Cell>>, In
                 format!("more than {MAX_CSV_LINES} lines: wingbox reads CSV sheets of up to {MAX_CSV_LINES} lines"),
             ));
         }
+        if let Some(field) = rec.iter().find(|f| f.contains('\n') && f.contains(delimiter as char)) {
+            // a quoted field over several lines that holds delimiters: an unbalanced quote
+            let first = field.lines().next().unwrap_or("");
+            return Err(InputError::new(
+                Location::line(display, line as usize),
+                format!(
+                    "a quoted field runs over {} lines from here ('\"{}…'): an unbalanced quote (\")?",
+                    field.lines().count(),
+                    first.chars().take(40).collect::<String>()
+                ),
+            )
+            .with_hint("close the quote or remove it"));
+        }
         cells = cells.saturating_add(rec.len());
         if cells > MAX_SHEET_CELLS {
             return Err(InputError::new(

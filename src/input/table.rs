@@ -228,6 +228,15 @@ impl Table {
         );
         if let Some(near) = self.closest_header(key) {
             e = e.with_hint(format!("did you mean '{example}' instead of '{near}'?"));
+        } else if let [only] = self.columns.as_slice() {
+            // one header cell holding the whole header row: the delimiter was not recognised
+            if let Some(d) = ['|', ';', '\t', ',', ':'].into_iter().find(|d| only.raw.contains(*d)) {
+                let shown = if d == '\t' { "a tab".to_string() } else { format!("'{d}'") };
+                e = e.with_hint(format!(
+                    "the header row is one cell '{}': the columns are separated by {shown}; wingbox reads commas, semicolons or tabs",
+                    only.raw
+                ));
+            }
         }
         e
     }

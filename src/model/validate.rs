@@ -72,6 +72,8 @@ pub struct Origin {
     pub aircraft_file: String,
     /// Value cell of each `Aircraft` parameter that was given (lower-case name).
     pub parameters: BTreeMap<String, Location>,
+    /// 0-based sheet column of each `Stations` column key (`chord`, `h_front`, …).
+    pub stations_columns: BTreeMap<String, usize>,
 }
 
 impl Origin {
@@ -89,6 +91,20 @@ impl Origin {
     pub fn station_row(&self, row: usize) -> Location {
         let loc = Location::sheet(Self::file_or_model(&self.stations_file), "Stations");
         if row > 0 { loc.with_row(row) } else { loc }
+    }
+    /// The cell of column `key` in `Stations` row `row` (the row only when the column is
+    /// unknown, e.g. a depth derived from `t_c`).
+    pub fn station_cell(&self, row: usize, key: &str) -> Location {
+        let loc = self.station_row(row);
+        // depths derived from t_c (or an airfoil) point at the column they came from
+        let col = self.stations_columns.get(key).or_else(|| match key {
+            "h_front" | "h_rear" => self.stations_columns.get("t_c").or_else(|| self.stations_columns.get("airfoil")),
+            _ => None,
+        });
+        match col {
+            Some(&c) if row > 0 => loc.with_col(c),
+            _ => loc,
+        }
     }
     /// Location of a whole sheet of the input.
     pub fn sheet(&self, sheet: &str) -> Location {
@@ -312,15 +328,15 @@ fn limits(ac: &Aircraft, o: &Origin, f: &mut Findings) {
         f.sane(at, &format!("material '{}': density", m.name), m.density_kg_m3, 1e-3, 1e5, "kg/m³");
     }
     for st in &ac.stations {
-        let at = || o.station_row(st.source_row);
-        let mut ok = f.sane(at, "y", st.y_m, 0.0, lmax, "m");
-        ok &= f.sane(at, "chord", st.chord_m, lmin, lmax, "m");
-        ok &= f.sane(at, "x_le", st.x_le_m, 0.0, lmax, "m");
-        ok &= f.sane(at, "h_front", st.h_front_m, lmin, lmax, "m");
-        ok &= f.sane(at, "h_rear", st.h_rear_m, lmin, lmax, "m");
-        ok &= f.sane(at, "mass per span", st.mass_kg_per_m, 0.0, MAX_MASS_KG, "kg/m");
+        let at = |key: &'static str| move || o.station_cell(st.source_row, key);
+        let mut ok = f.sane(at("y"), "y", st.y_m, 0.0, lmax, "m");
+        ok &= f.sane(at("chord"), "chord", st.chord_m, lmin, lmax, "m");
+        ok &= f.sane(at("x_le"), "x_le", st.x_le_m, 0.0, lmax, "m");
+        ok &= f.sane(at("h_front"), "h_front", st.h_front_m, lmin, lmax, "m");
+        ok &= f.sane(at("h_rear"), "h_rear", st.h_rear_m, lmin, lmax, "m");
+        ok &= f.sane(at("mass"), "mass per span", st.mass_kg_per_m, 0.0, MAX_MASS_KG, "kg/m");
         for (what, v) in [("cl", st.cl), ("cm", st.cm), ("x_ac", st.x_ac_frac), ("x_cg", st.x_cg_frac)] {
-            ok &= f.sane(at, what, v, 0.0, MAX_COEFFICIENT, "");
+            ok &= f.sane(at(what), what, v, 0.0, MAX_COEFFICIENT, "");
         }
         for (what, v) in [
             ("t_skin_upper", st.design.t_skin_upper_m),
@@ -330,7 +346,7 @@ fn limits(ac: &Aircraft, o: &Origin, f: &mut Findings) {
             ("t_rib", st.design.t_rib_m),
         ] {
             if let Some(v) = v {
-                ok &= f.sane(at, what, v, lmin, 1.0, "m");
+                ok &= f.sane(at(what), what, v, lmin, 1.0, "m");
             }
         }
         if !ok && f.errors.len() > MAX_LISTED_ERRORS {
@@ -519,17 +535,21 @@ fn stations(ac: &Aircraft, o: &Origin, f: &mut Findings) {
             }
         }
         if st.chord_m.is_finite() && st.chord_m <= 0.0 {
-            f.error(at(), format!("chord must be positive, found {} m", st.chord_m));
+            f.error(o.station_cell(st.source_row, "chord"), format!("chord must be positive, found {} m", st.chord_m));
         }
         if st.mass_kg_per_m.is_finite() && st.mass_kg_per_m < 0.0 {
-            f.error(at(), format!("mass per span must be zero or positive, found {} kg/m", st.mass_kg_per_m));
+            f.error(o.station_cell(st.source_row, "mass"), format!("mass per span must be zero or positive, found {} kg/m", st.mass_kg_per_m));
         }
         // the box section as the sizing sees it: the divisors of the formulas
         let sec = crate::model::BoxSection::of(st, &ac.layout);
-        for (what, v) in [("front spar depth h_front", sec.h_front_m), ("rear spar depth h_rear", sec.h_rear_m), ("box width", sec.width_m)] {
+        for (what, key, v) in [
+            ("front spar depth h_front", "h_front", sec.h_front_m),
+            ("rear spar depth h_rear", "h_rear", sec.h_rear_m),
+            ("box width", "chord", sec.width_m),
+        ] {
             if v.is_finite() && v <= 0.0 {
                 f.error_hint(
-                    at(),
+                    o.station_cell(st.source_row, key),
                     format!("{what} is {v} m: the box must have positive depth and width at every station"),
                     "a spar at x/c = 0 or 1 has no depth; taper the tip to a small depth, not to zero",
                 );
@@ -540,8 +560,9 @@ fn stations(ac: &Aircraft, o: &Origin, f: &mut Findings) {
         if st.chord_m.is_finite() && st.chord_m > 0.0 {
             let h = st.h_front_m.max(st.h_rear_m);
             if h > st.chord_m {
+                let key = if st.h_front_m >= st.h_rear_m { "h_front" } else { "h_rear" };
                 f.error_hint(
-                    at(),
+                    o.station_cell(st.source_row, key),
                     format!("a spar depth ({h} m) is larger than the chord ({} m)", st.chord_m),
                     "check the units of h_front, h_rear and chord (mm in a [m] column?)",
                 );
@@ -550,7 +571,7 @@ fn stations(ac: &Aircraft, o: &Origin, f: &mut Findings) {
                 first_deep.get_or_insert((st.y_m, h / st.chord_m));
             }
             if st.cl.abs() > 5.0 {
-                f.warn(&at(), format!("section cl = {} is beyond any airfoil (|cl| > 5): a percentage, or cl·c in the cl column?", st.cl));
+                f.warn(&o.station_cell(st.source_row, "cl"), format!("section cl = {} is beyond any airfoil (|cl| > 5): a percentage, or cl·c in the cl column?", st.cl));
             }
         }
         prev = Some(st);
