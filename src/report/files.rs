@@ -15,6 +15,15 @@ pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> Result<(), E
         if same_file(path, input) {
             return Err(out_err(format!("refusing to overwrite the input file {}", input.display())));
         }
+        if inside_input_folder(path, input) {
+            return Err(out_err(format!(
+                "refusing to write into the input folder {}: its files are the input's sheets",
+                input.display()
+            )));
+        }
+    }
+    if path.is_dir() {
+        return Err(out_err("is a folder; give a file name, e.g. out.xlsx".to_string()));
     }
     let parent = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
@@ -36,10 +45,36 @@ pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> Result<(), E
     Ok(())
 }
 
-/// Whether two paths name the same existing file (canonical paths equal).
+/// Whether two paths name the same existing file: canonical paths equal (symbolic links), or
+/// on Unix the same device and inode (hard links).
 fn same_file(a: &Path, b: &Path) -> bool {
-    match (a.canonicalize(), b.canonicalize()) {
-        (Ok(x), Ok(y)) => x == y,
+    if let (Ok(x), Ok(y)) = (a.canonicalize(), b.canonicalize()) {
+        if x == y {
+            return true;
+        }
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if let (Ok(x), Ok(y)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+            return x.dev() == y.dev() && x.ino() == y.ino();
+        }
+    }
+    false
+}
+
+/// Whether `path` lies in `input` when the input is a folder of CSV sheets (an output there
+/// would overwrite a sheet, or become one at the next read).
+fn inside_input_folder(path: &Path, input: &Path) -> bool {
+    if !input.is_dir() {
+        return false;
+    }
+    let parent = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    match (parent.canonicalize(), input.canonicalize()) {
+        (Ok(p), Ok(i)) => p == i,
         _ => false,
     }
 }
