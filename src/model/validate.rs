@@ -299,6 +299,13 @@ fn limits(ac: &Aircraft, o: &Origin, f: &mut Findings) {
             f.sane(p(name), name, v, 0.0, MAX_COEFFICIENT, "");
         }
     }
+    // the builder's ranges, for models built in code
+    if f.sane(p("safety_factor"), "safety_factor", ac.safety_factor, 0.0, 10.0, "") && ac.safety_factor < 1.0 {
+        f.error(p("safety_factor")(), format!("safety_factor must be at least 1.0, found {}", ac.safety_factor));
+    }
+    if f.sane(p("wing_lift_fraction"), "wing_lift_fraction", ac.wing_lift_fraction, 0.0, 2.0, "") && ac.wing_lift_fraction < 0.0 {
+        f.error(p("wing_lift_fraction")(), format!("wing_lift_fraction must be between 0 and 2, found {}", ac.wing_lift_fraction));
+    }
     f.sane(p("stringer_pitch"), "stringer_pitch", ac.stiffening.stringer_pitch_m, lmin, lmax, "m");
     f.sane(p("rib_pitch"), "rib_pitch", ac.stiffening.rib_pitch_m, lmin, lmax, "m");
     f.sane(p("stringer_area"), "stringer_area", ac.stiffening.stringer_area_m2, 0.0, 1.0, "m²");
