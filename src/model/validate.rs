@@ -45,6 +45,8 @@ pub const MAX_LENGTH_M: f64 = 1e4;
 /// Smallest chord, spar depth, box width, pitch and gauge [m]: 1 µm (below it the section
 /// formulas divide by nearly nothing).
 pub const MIN_LENGTH_M: f64 = 1e-6;
+/// Smallest box width as a fraction of the chord (rear_spar − front_spar) [-].
+pub const MIN_BOX_CHORD_FRACTION: f64 = 0.01;
 /// Largest mass anywhere in the model [kg]: a million tonnes.
 pub const MAX_MASS_KG: f64 = 1e9;
 /// Largest speed [m/s]: about Mach 9.
@@ -463,6 +465,11 @@ fn parameters(ac: &Aircraft, o: &Origin, f: &mut Findings) {
     }
     if l.rear_spar_frac <= l.front_spar_frac {
         f.error(p("rear_spar"), format!("rear_spar ({}) must lie aft of front_spar ({})", l.rear_spar_frac, l.front_spar_frac));
+    } else if l.rear_spar_frac - l.front_spar_frac < MIN_BOX_CHORD_FRACTION {
+        f.error(p("rear_spar"), format!(
+            "rear_spar − front_spar = {} of the chord: the box must span at least {MIN_BOX_CHORD_FRACTION} of the chord",
+            g(l.rear_spar_frac - l.front_spar_frac)
+        ));
     }
     if !(l.front_spar_frac..=l.rear_spar_frac).contains(&l.reference_axis_frac) {
         f.warn(&p("reference_axis"), format!(
@@ -554,10 +561,10 @@ fn stations(ac: &Aircraft, o: &Origin, f: &mut Findings) {
             ("rear spar depth h_rear", "h_rear", sec.h_rear_m),
             ("box width", "chord", sec.width_m),
         ] {
-            if v.is_finite() && v <= 0.0 {
+            if v.is_finite() && v < MIN_LENGTH_M {
                 f.error_hint(
                     o.station_cell(st.source_row, key),
-                    format!("{what} is {v} m: the box must have positive depth and width at every station"),
+                    format!("{what} is {} m: the box must have a depth and width of at least {MIN_LENGTH_M} m at every station", g(v)),
                     "a spar at x/c = 0 or 1 has no depth; taper the tip to a small depth, not to zero",
                 );
             } else if !v.is_finite() && st.chord_m.is_finite() && st.h_front_m.is_finite() && st.h_rear_m.is_finite() {

@@ -15,6 +15,10 @@ pub fn cover_second_moment_m4(box_width_m: f64, t_e_m: f64, depth_m: f64) -> f64
 /// cover with end load N = M (h/2) t_e / I and curvature κ = M/(E I), times rib pitch s and box
 /// width b (reference §4.6).
 pub fn crushing_load_n(m_nm: f64, rib_pitch_m: f64, depth_m: f64, t_e_m: f64, box_width_m: f64, e_cover_pa: f64) -> f64 {
+    if m_nm == 0.0 {
+        // no bending, no crushing (and no 0/0 when I² underflows)
+        return 0.0;
+    }
     let i = cover_second_moment_m4(box_width_m, t_e_m, depth_m);
     m_nm * m_nm * rib_pitch_m * depth_m * t_e_m * box_width_m / (2.0 * e_cover_pa * i * i)
 }
