@@ -587,13 +587,11 @@ fn read_tanks(t: &Table, y_root: f64, y_tip: f64) -> Result<Vec<FuelTank>, Input
 /// Linear interpolation of a station quantity at `y` (clamped to the station range).
 pub fn interpolate_station(stations: &[Station], y: f64, f: impl Fn(&Station) -> f64) -> f64 {
     let i = stations.partition_point(|s| s.y_m <= y);
+    let (Some(first), Some(last)) = (stations.first(), stations.last()) else { return f64::NAN };
     if i == 0 {
-        return f(&stations[0]);
+        return f(first);
     }
-    if i >= stations.len() {
-        return f(&stations[stations.len() - 1]);
-    }
-    let (a, b) = (&stations[i - 1], &stations[i]);
+    let (Some(a), Some(b)) = (stations.get(i - 1), stations.get(i)) else { return f(last) };
     let w = (y - a.y_m) / (b.y_m - a.y_m);
     f(a) + w * (f(b) - f(a))
 }

@@ -273,7 +273,10 @@ pub fn read_workbook_bytes(bytes: &[u8], display: &str) -> Result<SheetSet, Inpu
                     (r0, c0, r1, c1) = (r0.min(r), c0.min(c), r1.max(r), c1.max(c));
                     check_grid_size(display, &name, r1 - r0 + 1, c1 - c0 + 1, Some((r + 1, c)))?;
                     if cells.len() >= MAX_SHEET_CELLS {
-                        return Err(check_grid_size(display, &name, MAX_SHEET_CELLS + 1, 1, None).unwrap_err());
+                        return Err(InputError::new(
+                            Location::sheet(display, &name),
+                            format!("the sheet holds more than {MAX_SHEET_CELLS} cells; wingbox reads sheets of up to {MAX_SHEET_CELLS} cells"),
+                        ));
                     }
                     cells.push((r, c, value));
                 }

@@ -58,6 +58,13 @@ pub const MIN_MODULUS_PA: f64 = 1e3;
 /// Largest magnitude of a coefficient or chord fraction (cl, cm, x_ac, x_cg, k, n) [-].
 pub const MAX_COEFFICIENT: f64 = 1e3;
 
+/// Smallest magnitude of a coefficient the formulas divide by (cl_alpha, cl_max, buckling
+/// coefficients) [-].
+pub const MIN_COEFFICIENT: f64 = 1e-3;
+
+/// Smallest net trimmed lift shape ∫cl·c dy as a fraction of ∫|cl·c| dy [-].
+pub const MIN_NET_LIFT_FRACTION: f64 = 1e-3;
+
 /// Most errors listed in one report (the rest are counted).
 pub const MAX_LISTED_ERRORS: usize = 25;
 
@@ -287,18 +294,19 @@ fn limits(ac: &Aircraft, o: &Origin, f: &mut Findings) {
             f.sane(p(name), name, v, 1e-4, 10.0, "");
         }
     }
-    for (name, v) in [
-        ("cl_alpha", Some(ac.cl_alpha_per_rad)),
-        ("cl_max", Some(ac.cl_max)),
-        ("cl_min", Some(ac.cl_min)),
-        ("n_pos", ac.n_pos),
-        ("n_neg", ac.n_neg),
-        ("k_skin", Some(ac.buckling.k_skin)),
-        ("k_web", Some(ac.buckling.k_web)),
-        ("k_rib", Some(ac.buckling.k_rib)),
+    // coefficients the formulas divide by have a floor as well as a ceiling
+    for (name, v, min) in [
+        ("cl_alpha", Some(ac.cl_alpha_per_rad), MIN_COEFFICIENT),
+        ("cl_max", Some(ac.cl_max), MIN_COEFFICIENT),
+        ("cl_min", Some(ac.cl_min), MIN_COEFFICIENT),
+        ("n_pos", ac.n_pos, 0.0),
+        ("n_neg", ac.n_neg, 0.0),
+        ("k_skin", Some(ac.buckling.k_skin), MIN_COEFFICIENT),
+        ("k_web", Some(ac.buckling.k_web), MIN_COEFFICIENT),
+        ("k_rib", Some(ac.buckling.k_rib), MIN_COEFFICIENT),
     ] {
         if let Some(v) = v {
-            f.sane(p(name), name, v, 0.0, MAX_COEFFICIENT, "");
+            f.sane(p(name), name, v, min, MAX_COEFFICIENT, "");
         }
     }
     // the builder's ranges, for models built in code
@@ -542,6 +550,12 @@ fn stations(ac: &Aircraft, o: &Origin, f: &mut Findings) {
             if let Some(p) = prev {
                 if !(st.y_m > p.y_m) {
                     f.error(at(), format!("stations must increase strictly in y: {} m follows {} m", st.y_m, p.y_m));
+                } else if st.y_m - p.y_m < MIN_LENGTH_M {
+                    f.error(at(), format!(
+                        "station y = {} m is {} m from the previous one: stations must be at least {MIN_LENGTH_M} m apart",
+                        st.y_m,
+                        g(st.y_m - p.y_m)
+                    ));
                 }
             }
             if st.y_m > semi * (1.0 + 1e-6) {
@@ -594,6 +608,29 @@ fn stations(ac: &Aircraft, o: &Origin, f: &mut Findings) {
         f.warn(&o.station_row(0), format!(
             "at {deep} station(s) the spar depth is more than 40 % of the chord (first at y = {y:.3} m: h/c = {r:.3}): check the depths"
         ));
+    }
+    // trimmed lift divides by ∫cl·c dy: it must not (nearly) cancel
+    if ac.lift_scaling == crate::model::LiftScaling::Trim {
+        let (mut net, mut abs) = (0.0f64, 0.0f64);
+        for w in ac.stations.windows(2) {
+            if let [a, b] = w {
+                let dy = b.y_m - a.y_m;
+                net += 0.5 * (a.cl * a.chord_m + b.cl * b.chord_m) * dy;
+                abs += 0.5 * ((a.cl * a.chord_m).abs() + (b.cl * b.chord_m).abs()) * dy;
+            }
+        }
+        if net.is_finite() && abs.is_finite() && !(net > MIN_NET_LIFT_FRACTION * abs) {
+            f.error_hint(
+                o.station_row(0),
+                format!(
+                    "the section lift cl·c integrates to {} m² over the half wing ({} m² in magnitude): \
+                     trimming it to n·W needs a clearly positive net lift",
+                    g(net),
+                    g(abs)
+                ),
+                "check the signs and units of the cl column, or use lift_scaling = as-given",
+            );
+        }
     }
     // stringer pitch wider than the box: a single bay
     if let Some(min_width) = ac
