@@ -144,10 +144,11 @@ impl Findings {
         if !self.finite(&location, what, v) {
             return false;
         }
+        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
         if v.abs() > max {
             self.error_hint(
                 location(),
-                format!("{what} = {} {unit} is beyond any aircraft (|value| ≤ {} {unit} accepted)", g(v), g(max)),
+                format!("{what} = {}{unit} is beyond any aircraft (|value| ≤ {}{unit} accepted)", g(v), g(max)),
                 "check the value and its unit",
             );
             return false;
@@ -155,7 +156,7 @@ impl Findings {
         if min > 0.0 && v != 0.0 && v.abs() < min {
             self.error_hint(
                 location(),
-                format!("{what} = {} {unit} is too small to analyse (at least {} {unit})", g(v), g(min)),
+                format!("{what} = {}{unit} is too small to analyse (at least {}{unit})", g(v), g(min)),
                 "check the value and its unit",
             );
             return false;
