@@ -153,20 +153,21 @@ fn every_corpus_entry_has_a_case() {
 const LIB_CASES: &[(&str, &str, &[&str])] = &[
     ("aero/empty.lod", "aero", &["aero/empty.lod: cannot tell the format", "the file is empty"]),
     ("aero/random_bytes.lod", "aero", &["aero/random_bytes.lod: cannot tell the format"]),
-    ("aero/random_bytes.lod", "lod", &["aero/random_bytes.lod"]),
-    ("aero/truncated.lod", "lod", &["aero/truncated.lod"]),
-    ("aero/text_in_number.lod", "lod", &["aero/text_in_number.lod:", "abc"]),
+    ("aero/random_bytes.lod", "lod", &["aero/random_bytes.lod: no VSPAERO span-load table found"]),
+    ("aero/truncated.lod", "lod", &["aero/truncated.lod:21: expected 16 values in a VSPAERO 6.2-6.4 span-load row (header at line 19), found 9"]),
+    ("aero/text_in_number.lod", "lod", &["aero/text_in_number.lod:20: expected a number for 'Yavg' (field 4), found 'abc'"]),
     ("aero/history_not_lod.history", "aero", &["aero/history_not_lod.history: this is a VSPAERO .history file", "which holds no spanwise loads"]),
-    ("aero/xflr5_truncated.txt", "xflr5", &["aero/xflr5_truncated.txt"]),
-    ("aero/xflr5_decimal_comma.txt", "xflr5", &["aero/xflr5_decimal_comma.txt:"]),
-    ("aero/avl_truncated.fs", "avl", &["aero/avl_truncated.fs"]),
-    ("aero/avl_nan.fs", "avl", &["aero/avl_nan.fs:"]),
-    ("aero/airfoil_one_point.dat", "airfoil", &["aero/airfoil_one_point.dat"]),
-    ("aero/airfoil_text_in_number.dat", "airfoil", &["aero/airfoil_text_in_number.dat:6"]),
-    ("aero/airfoil_utf16.dat", "airfoil", &["aero/airfoil_utf16.dat"]),
-    ("aero/degengeom_missing_columns.csv", "degengeom", &["aero/degengeom_missing_columns.csv"]),
-    ("aero/degengeom_empty.csv", "degengeom", &["aero/degengeom_empty.csv"]),
-    ("aero/degengeom_random.csv", "degengeom", &["aero/degengeom_random.csv"]),
+    ("aero/xflr5_truncated.txt", "xflr5", &["aero/xflr5_truncated.txt: no XFLR5 wing table found (expected a header line starting with 'y-span')"]),
+    ("aero/xflr5_decimal_comma.txt", "xflr5", &["aero/xflr5_decimal_comma.txt:22: expected a number for 'y-span' (field 1)", "a decimal comma"]),
+    ("aero/avl_truncated.fs", "avl", &["aero/avl_truncated.fs:28: expected 13 values in an AVL strip row (header at line 20), found 3"]),
+    ("aero/avl_nan.fs", "avl", &["aero/avl_nan.fs:10: expected a number for 'CLsurf'"]),
+    ("aero/airfoil_one_point.dat", "airfoil", &["aero/airfoil_one_point.dat: expected at least 3 coordinate points, found 1"]),
+    ("aero/airfoil_text_in_number.dat", "airfoil", &["aero/airfoil_text_in_number.dat:6: expected a number for 'y' (field 2), found 'zero'"]),
+    // UTF-16 with a byte-order mark is decoded: the file reads (an empty list = must succeed)
+    ("aero/airfoil_utf16.dat", "airfoil", &[]),
+    ("aero/degengeom_missing_columns.csv", "degengeom", &["aero/degengeom_missing_columns.csv:7: the surface 'WingGeom' has no STICK_NODE rows"]),
+    ("aero/degengeom_empty.csv", "degengeom", &["aero/degengeom_empty.csv: no DegenGeom component found (expected a 'LIFTING_SURFACE,<name>,…' line)"]),
+    ("aero/degengeom_random.csv", "degengeom", &["aero/degengeom_random.csv: no DegenGeom component found"]),
 ];
 
 #[test]
@@ -200,9 +201,11 @@ fn library_readers_on_every_importer_file() {
             other => panic!("unknown reader {other}"),
         };
         match result {
+            Ok(()) if parts.is_empty() => {}
             Ok(()) => failures.push(format!("{rel} ({reader}): read without an error")),
             Err(text) => {
                 let text = text.trim_start_matches('/').to_string();
+                eprintln!("{rel} ({reader}): {text}");
                 let missing: Vec<&&str> = parts.iter().filter(|p| !text.contains(**p)).collect();
                 if !missing.is_empty() {
                     failures.push(format!("{rel} ({reader}): missing {missing:?} in\n  {text}"));

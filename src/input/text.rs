@@ -17,9 +17,22 @@
 
 use crate::error::{InputError, Location};
 
-/// Decode file bytes: UTF-8 when the bytes are valid UTF-8 (a leading BOM is dropped), else
-/// ISO-8859-1, where byte `b` is the character U+00`b`. Never fails, never panics.
+/// Decode file bytes: UTF-16 when they start with its byte-order mark, UTF-8 when the bytes
+/// are valid UTF-8 (a leading BOM is dropped), else ISO-8859-1, where byte `b` is the
+/// character U+00`b`. Never fails, never panics.
 pub fn decode(bytes: &[u8]) -> String {
+    // UTF-16 with a byte-order mark (Windows "Unicode" text): decoded as such, else every
+    // other character would be a NUL and no line would parse
+    for (bom, little) in [([0xFF, 0xFE], true), ([0xFE, 0xFF], false)] {
+        if let Some(rest) = bytes.strip_prefix(&bom) {
+            let units = rest.chunks_exact(2).map(|c| match c {
+                [a, b] if little => u16::from_le_bytes([*a, *b]),
+                [a, b] => u16::from_be_bytes([*a, *b]),
+                _ => 0xFFFD,
+            });
+            return char::decode_utf16(units).map(|c| c.unwrap_or('\u{FFFD}')).collect();
+        }
+    }
     let bytes = bytes.strip_prefix(&[0xEF, 0xBB, 0xBF]).unwrap_or(bytes);
     match std::str::from_utf8(bytes) {
         Ok(s) => s.to_string(),
@@ -106,6 +119,8 @@ pub fn describe_non_number(token: &str) -> String {
         let lower = t.to_ascii_lowercase();
         if lower.contains("nan") || lower.contains("inf") {
             format!("'{t}' (not a finite number)")
+        } else if t.contains(',') && parse_number(&t.replacen(',', ".", 1)).is_some() {
+            format!("'{}' (a decimal comma: the file must use a point as the decimal separator)", shorten(t, 40))
         } else {
             format!("'{}'", shorten(t, 40))
         }
