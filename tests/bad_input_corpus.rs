@@ -75,6 +75,7 @@ const CLI_CASES: &[(&str, &str, i32, &[&str])] = &[
     // OpenDocument
     ("ods/text_in_number.ods", "validate", 1, &["ods/text_in_number.ods: Stations!C4: expected a number in 'cl [-]', found \"high\""]),
     ("ods/missing_aircraft_sheet.ods", "validate", 1, &["ods/missing_aircraft_sheet.ods: missing sheet 'Aircraft' (sheets found: Stations)"]),
+    ("ods/repeat_bomb.ods", "validate", 1, &["ods/repeat_bomb.ods: Stations: the sheet spans 1048576 rows × 16384 columns; wingbox reads sheets of up to 5000000 cells"]),
     ("ods/truncated.ods", "validate", 1, &["ods/truncated.ods: cannot read the workbook: the zip archive is damaged or truncated"]),
     // CSV folders
     ("csv/missing_stations", "validate", 1, &["csv/missing_stations: missing sheet 'Stations' (sheets found: Aircraft)"]),

@@ -10,7 +10,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use rust_xlsxwriter::{ExcelDateTime, Format, Formula, Workbook};
+use rust_xlsxwriter::{DocProperties, ExcelDateTime, Format, Formula, Workbook};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_inputs")
@@ -89,6 +89,9 @@ fn with_param(name: &'static str, value: C) -> Vec<Sheet> {
 
 fn write_xlsx(path: &Path, sheets: &[Sheet], merge: Option<(&str, u32, u16, u16, &str)>) {
     let mut wb = Workbook::new();
+    // a fixed creation date: regenerated files are byte-identical
+    let created = ExcelDateTime::from_ymd(2024, 1, 1).unwrap();
+    wb.set_properties(&DocProperties::new().set_creation_datetime(&created));
     let date = Format::new().set_num_format("yyyy-mm-dd");
     for (name, rows) in sheets {
         let ws = wb.add_worksheet();
@@ -446,6 +449,18 @@ fn entries() -> Vec<(&'static str, Box<dyn Fn(&Path)>)> {
         let b = std::fs::read(&tmp).unwrap();
         std::fs::remove_file(&tmp).unwrap();
         std::fs::write(p, &b[..b.len() * 2 / 3]).unwrap();
+    })));
+    v.push(("ods/repeat_bomb.ods", Box::new(|p: &Path| {
+        // 600 bytes asking for 1 048 576 rows × 16 384 columns of the value 1
+        let mut parts = ods_bytes(&[("Aircraft", aircraft_rows())]);
+        let content = String::from_utf8(parts[2].1.clone()).unwrap().replace(
+            "</office:spreadsheet>",
+            "<table:table table:name=\"Stations\"><table:table-row table:number-rows-repeated=\"1048576\">\
+             <table:table-cell table:number-columns-repeated=\"16384\" office:value-type=\"float\" office:value=\"1\">\
+             <text:p>1</text:p></table:table-cell></table:table-row></table:table></office:spreadsheet>",
+        );
+        parts[2].1 = content.into_bytes();
+        write_zip(p, &parts)
     })));
     // --- CSV folders
     macro_rules! csv {

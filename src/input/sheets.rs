@@ -298,6 +298,7 @@ pub fn read_workbook_bytes(bytes: &[u8], display: &str) -> Result<SheetSet, Inpu
             ranges_to_sheets(wb, display, &mut sheets)?;
         }
         WorkbookKind::Ods => {
+            check_ods_repeats(bytes, display)?;
             let wb: calamine::Ods<_> = calamine::open_workbook_from_rs(Cursor::new(bytes)).map_err(|e| cannot(&e))?;
             ranges_to_sheets(wb, display, &mut sheets)?;
         }
@@ -307,6 +308,86 @@ pub fn read_workbook_bytes(bytes: &[u8], display: &str) -> Result<SheetSet, Inpu
         }
     }
     Ok(SheetSet { display_name: display.to_string(), sheets })
+}
+
+/// The dense size of every table of an ODS `content.xml`, from its `number-rows-repeated` and
+/// `number-columns-repeated` attributes, checked against [`MAX_SHEET_CELLS`] by streaming the
+/// XML: calamine expands repeated cells when it opens the file, so a 600-byte ODS asking for
+/// 6000 rows × 16 384 columns of a value would take gigabytes before any range is seen.
+/// Repeats of empty cells and rows after the last value are free (calamine drops them too).
+fn check_ods_repeats(bytes: &[u8], display: &str) -> Result<(), InputError> {
+    use quick_xml::events::{BytesStart, Event};
+    let Ok(mut zip) = zip::ZipArchive::new(Cursor::new(bytes)) else { return Ok(()) };
+    let Ok(content) = zip.by_name("content.xml") else { return Ok(()) };
+    let mut xml = quick_xml::Reader::from_reader(std::io::BufReader::new(content));
+    let repeat = |e: &BytesStart, key: &str| -> usize {
+        e.attributes()
+            .flatten()
+            .find(|a| a.key.local_name().as_ref() == key)
+            .and_then(|a| a.value.trim().parse::<usize>().ok())
+            .unwrap_or(1)
+            .max(1)
+    };
+    let has_value = |e: &BytesStart| e.attributes().flatten().any(|a| a.key.local_name().as_ref() == "value-type");
+    let mut buf = Vec::new();
+    let (mut sheet, mut rows, mut width) = (String::new(), 0usize, 0usize);
+    let (mut row_repeat, mut row_col, mut row_width) = (1usize, 0usize, 0usize);
+    let mut in_cell_with_text = false;
+    loop {
+        buf.clear();
+        let event = match xml.read_event_into(&mut buf) {
+            Ok(e) => e,
+            // a damaged file is calamine's to report
+            Err(_) => return Ok(()),
+        };
+        let (start, empty) = match &event {
+            Event::Start(e) => (Some(e.clone().into_owned()), false),
+            Event::Empty(e) => (Some(e.clone().into_owned()), true),
+            _ => (None, false),
+        };
+        match (&event, start) {
+            (Event::Eof, _) => return Ok(()),
+            (_, Some(e)) => match e.local_name().as_ref() {
+                "table" => {
+                    sheet = e
+                        .attributes()
+                        .flatten()
+                        .find(|a| a.key.local_name().as_ref() == "name")
+                        .map(|a| a.value.to_string())
+                        .unwrap_or_default();
+                    (rows, width) = (0, 0);
+                }
+                "table-row" => {
+                    (row_repeat, row_col, row_width) = (repeat(&e, "number-rows-repeated"), 0, 0);
+                    if empty {
+                        rows = rows.saturating_add(row_repeat);
+                    }
+                }
+                "table-cell" | "covered-table-cell" => {
+                    let n = repeat(&e, "number-columns-repeated");
+                    row_col = row_col.saturating_add(n);
+                    if has_value(&e) {
+                        row_width = row_col;
+                    }
+                    in_cell_with_text = !empty;
+                }
+                "p" if in_cell_with_text => row_width = row_col,
+                _ => {}
+            },
+            (Event::End(e), None) if e.local_name().as_ref() == "table-row" => {
+                if row_width > 0 {
+                    // rows up to this one count (earlier empty rows are part of the grid)
+                    rows = rows.saturating_add(row_repeat);
+                    width = width.max(row_width);
+                    check_grid_size(display, &sheet, rows, width, None)?;
+                } else {
+                    rows = rows.saturating_add(row_repeat);
+                }
+            }
+            (Event::End(e), None) if e.local_name().as_ref() == "table-cell" => in_cell_with_text = false,
+            _ => {}
+        }
+    }
 }
 
 fn check_sheet_count(display: &str, n: usize) -> Result<(), InputError> {
