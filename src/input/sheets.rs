@@ -459,7 +459,11 @@ fn read_csv_folder(dir: &Path, display: &str) -> Result<SheetSet, Error> {
 pub fn read_csv_grid(path: &Path, display: &str) -> Result<Vec<Vec<Cell>>, Error> {
     let meta = std::fs::metadata(path).map_err(|source| Error::Io { path: display.to_string(), source })?;
     if meta.len() > MAX_INPUT_BYTES {
-        return Err(InputError::new(Location::file(display), "CSV file larger than 1024 MB").into());
+        return Err(InputError::new(
+            Location::file(display),
+            format!("file is {} MB; wingbox reads input files up to {} MB", meta.len() >> 20, MAX_INPUT_BYTES >> 20),
+        )
+        .into());
     }
     let bytes = std::fs::read(path).map_err(|source| Error::Io { path: display.to_string(), source })?;
     Ok(parse_csv_bytes(&bytes, display)?)
