@@ -49,7 +49,12 @@ pub enum Command {
         /// Method (default: the Aircraft sheet's `method`, else standard).
         #[arg(long, value_enum)]
         method: Option<MethodArg>,
-        /// Turn a legacy-method quirk on or off: NAME=on|off (repeatable; see `wingbox quirks`).
+        /// Turn a legacy-method quirk on or off: NAME=on|off or NAME=<value> (repeatable; all=off
+        /// corrects every one). Switches: lever_arm, strip_width, moment_rule, root_row_duplicate,
+        /// tip_overrides, mass_distribution, wing_mass, fuel_section, n_precedence,
+        /// torque_integrated, torsion_flow, web_exponent, isp_formula, ultimate_factor,
+        /// flight_condition, lift_trim, fuel_mb_tip, inertia_half_rectangle, engine_n_squared
+        /// (`wingbox quirks` describes each).
         #[arg(long = "quirk", value_name = "NAME=on|off")]
         quirks: Vec<String>,
         /// Load cases (default: the Aircraft sheet's `cases`, else generated).
@@ -82,6 +87,8 @@ pub enum Command {
         /// Workbook to write.
         output: PathBuf,
     },
+    /// List the quirk switches of method baruna-thesis (for --quirk NAME=on|off).
+    Quirks,
     /// Write the input template workbook.
     Init {
         /// Where to write it (e.g. my-aircraft.xlsx).

@@ -2,6 +2,7 @@
 
 pub mod convert;
 pub mod init;
+pub mod quirks;
 pub mod size;
 pub mod validate;
 pub mod vn;
@@ -39,6 +40,7 @@ pub fn run(cli: Cli) -> Result<i32> {
         }),
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),
+        Command::Quirks => quirks::run(),
         Command::Convert { input, output } => convert::run(&input, &output),
         Command::Vn { input, output } => vn::run(&input, output.as_deref()),
     }

@@ -4,7 +4,8 @@ use std::path::{Path, PathBuf};
 
 use crate::cli::{CasesArg, MethodArg};
 use crate::error::{Error, Result};
-use crate::methods::standard;
+use crate::methods::baruna_thesis::{self, Quirks};
+use crate::methods::{comparison, standard};
 use crate::model::{CasesMode, MethodKind};
 use crate::report;
 
@@ -34,6 +35,21 @@ pub fn default_output(input: &Path) -> PathBuf {
     PathBuf::from("outputs").join(format!("{}-sized.xlsx", crate::input::aircraft::file_stem(input)))
 }
 
+/// Write the workbook and, when asked, the JSON; returns the files written.
+fn write_outputs(opts: &SizeOptions, book: std::result::Result<Vec<u8>, rust_xlsxwriter::XlsxError>, json: impl FnOnce() -> serde_json::Value) -> Result<Vec<String>> {
+    let out = opts.output.clone().unwrap_or_else(|| default_output(&opts.input));
+    let book = book.map_err(|e| Error::Output { path: out.display().to_string(), message: e.to_string() })?;
+    let mut written = Vec::new();
+    report::files::write_atomic(&out, &book, &[&opts.input])?;
+    written.push(out.display().to_string());
+    if let Some(j) = &opts.json {
+        let text = serde_json::to_string_pretty(&json()).map_err(|e| Error::Output { path: j.display().to_string(), message: e.to_string() })?;
+        report::files::write_atomic(j, text.as_bytes(), &[&opts.input])?;
+        written.push(j.display().to_string());
+    }
+    Ok(written)
+}
+
 /// Run `wingbox size`.
 pub fn run(opts: SizeOptions) -> Result<i32> {
     let bundle = crate::input::read_input(&opts.input)?;
@@ -51,11 +67,29 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
             CasesArg::Both => CasesMode::Both,
         };
     }
+    let input_name = opts.input.display().to_string();
+    let comparison = match &bundle.legacy {
+        Some(legacy) => Some(comparison::full_comparison(&ac, legacy)?),
+        None => None,
+    };
     if ac.method == MethodKind::BarunaThesis {
-        return Err(Error::Usage("method baruna-thesis is not available in this build yet".into()));
+        let legacy = bundle.legacy.as_ref().ok_or_else(|| {
+            Error::Model(format!(
+                "{input_name}: method baruna-thesis needs the Legacy and LegacyParameters sheets (the thesis rows and constants; see aircraft/baruna.xlsx)"
+            ))
+        })?;
+        let quirks = Quirks::from_assignments(&opts.quirks).map_err(|e| Error::Usage(format!("--quirk: {e}")))?;
+        let sheet = baruna_thesis::compute(legacy, &quirks).map_err(|e| Error::Model(format!("method baruna-thesis: {e}")))?;
+        let rows = comparison.unwrap_or_default();
+        let book = report::thesis_workbook::thesis_workbook(&ac.name, &input_name, legacy, &sheet, &rows);
+        let written = write_outputs(&opts, book, || report::json::thesis_document(&ac, &sheet, &rows, &ac.warnings))?;
+        if !opts.quiet {
+            print!("{}", report::summary::thesis_summary(&ac, &sheet, &rows, &input_name, &written));
+        }
+        return Ok(0);
     }
     if !opts.quirks.is_empty() {
-        return Err(Error::Usage("--quirk applies to method baruna-thesis only".into()));
+        return Err(Error::Usage("--quirk applies to method baruna-thesis only (add --method baruna-thesis)".into()));
     }
     let (envelope, selected) = super::load_cases(&ac)?;
     let mut result = standard::run(&ac, selected)?;
@@ -64,22 +98,16 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
         w.append(&mut result.warnings);
         result.warnings = w;
     }
-    let input_name = opts.input.display().to_string();
-    let out = opts.output.clone().unwrap_or_else(|| default_output(&opts.input));
-    let book = report::workbook::standard_workbook(&ac, &result, &input_name)
-        .map_err(|e| Error::Output { path: out.display().to_string(), message: e.to_string() })?;
-    let mut written = Vec::new();
-    report::files::write_atomic(&out, &book, &[&opts.input])?;
-    written.push(out.display().to_string());
-    if let Some(j) = &opts.json {
-        let vn = envelope.as_ref().map(|e| serde_json::to_value(&e.diagrams)).transpose()
-            .map_err(|e| Error::Output { path: j.display().to_string(), message: e.to_string() })?
-            .unwrap_or(serde_json::Value::Array(vec![]));
-        let doc = report::json::standard_document(&ac, &result, vec![("vn".into(), vn)]);
-        let text = serde_json::to_string_pretty(&doc).map_err(|e| Error::Output { path: j.display().to_string(), message: e.to_string() })?;
-        report::files::write_atomic(j, text.as_bytes(), &[&opts.input])?;
-        written.push(j.display().to_string());
-    }
+    let extras = report::workbook::Extras { comparison: comparison.as_deref() };
+    let book = report::workbook::standard_workbook(&ac, &result, &input_name, &extras);
+    let written = write_outputs(&opts, book, || {
+        let vn = envelope.as_ref().and_then(|e| serde_json::to_value(&e.diagrams).ok()).unwrap_or(serde_json::Value::Array(vec![]));
+        let mut extra = vec![("vn".to_string(), vn)];
+        if let Some(rows) = &comparison {
+            extra.push(("method_comparison".to_string(), report::json::method_comparison(rows)));
+        }
+        report::json::standard_document(&ac, &result, extra)
+    })?;
     if !opts.quiet {
         print!("{}", report::summary::standard_summary(&ac, &result, &input_name, &written));
     }

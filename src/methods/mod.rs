@@ -2,4 +2,5 @@
 
 pub mod baruna_thesis;
 pub mod cases;
+pub mod comparison;
 pub mod standard;

@@ -207,3 +207,40 @@ pub fn standard_document(ac: &Aircraft, r: &StandardResult, extra: Vec<(String, 
     doc.insert("warnings".into(), json!(warnings));
     Value::Object(doc)
 }
+
+/// The `method_comparison` array: one object per row, SI (thicknesses in m).
+pub fn method_comparison(rows: &[crate::methods::baruna_thesis::ComparisonRow]) -> Value {
+    Value::Array(
+        rows.iter()
+            .map(|r| {
+                let v = &r.root;
+                json!({
+                    "label": r.label,
+                    "quirks": r.quirks,
+                    "V": num(v.v), "M": num(v.m), "T": num(v.t), "N": num(v.n),
+                    "t_skin": num(v.t_skin), "t_front": num(v.t_front), "t_rear": num(v.t_rear), "t_rib": num(v.t_rib),
+                    "note": r.note,
+                })
+            })
+            .collect(),
+    )
+}
+
+/// The JSON document of a `baruna-thesis` run: the aircraft, the quirk settings, the thesis
+/// rows (`"thesis": {"rows": [...]}` with the legacy column keys) and the method comparison.
+pub fn thesis_document(
+    ac: &Aircraft,
+    sheet: &crate::methods::baruna_thesis::ThesisSheet,
+    comparison: &[crate::methods::baruna_thesis::ComparisonRow],
+    warnings: &[String],
+) -> Value {
+    json!({
+        "aircraft": aircraft(ac),
+        "method": "baruna-thesis",
+        "quirks": sheet.quirks,
+        "factors": sheet.factors,
+        "thesis": { "rows": sheet.rows },
+        "method_comparison": method_comparison(comparison),
+        "warnings": warnings,
+    })
+}

@@ -125,3 +125,64 @@ pub fn standard_summary(ac: &Aircraft, r: &StandardResult, input: &str, outputs:
     }
     s
 }
+
+/// The summary of a `baruna-thesis` run: the switches that differ from the thesis, the root
+/// and near-tip values of the recomputed sheet, and the method comparison.
+pub fn thesis_summary(
+    ac: &Aircraft,
+    sheet: &crate::methods::baruna_thesis::ThesisSheet,
+    comparison: &[crate::methods::baruna_thesis::ComparisonRow],
+    input: &str,
+    outputs: &[String],
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "wingbox {} — {}, method baruna-thesis (the thesis spreadsheet recomputed)", env!("CARGO_PKG_VERSION"), ac.name);
+    let _ = writeln!(s, "input: {input}");
+    let corrected = sheet.quirks.corrected();
+    if corrected.is_empty() {
+        let _ = writeln!(s, "quirks: all on (reproduces the printed appendix)");
+    } else {
+        let names: Vec<String> = corrected.iter().map(|q| format!("{}={}", q.name(), q.corrected_value())).collect();
+        let _ = writeln!(s, "quirks corrected: {}", names.join(", "));
+    }
+    let _ = writeln!(s, "\n{:>9} {:>12} {:>12} {:>11} {:>9} {:>9} {:>9} {:>9}", "eta", "V [kN]", "M [kN m]", "N [kN/m]", "t_skin", "t_front", "t_rear", "t_rib");
+    let n = sheet.rows.len();
+    for k in [0, 1, n.saturating_sub(2), n.saturating_sub(1)] {
+        if let Some(r) = sheet.rows.get(k) {
+            let _ = writeln!(
+                s,
+                "{:>9.6} {:>12.3} {:>12.3} {:>11.3} {:>9.3} {:>9.3} {:>9.3} {:>9.3}",
+                r.eta,
+                r.combined_shear_n * 1e-3,
+                r.combined_moment_nm * 1e-3,
+                r.compressive_load_n_per_m * 1e-3,
+                r.t_skin_mm,
+                r.t_front_mm,
+                r.t_rear_mm,
+                r.t_rib_mm
+            );
+        }
+    }
+    let _ = writeln!(s, "(thicknesses in mm)\n\nmethod comparison, root values:");
+    let _ = writeln!(s, "{:<44} {:>9} {:>10} {:>9} {:>9} {:>7} {:>7} {:>7} {:>7}", "", "V [kN]", "M [kN m]", "T [kN m]", "N [kN/m]", "t_skin", "t_fr", "t_re", "t_rib");
+    for r in comparison {
+        let v = &r.root;
+        let _ = writeln!(
+            s,
+            "{:<44} {:>9.1} {:>10.1} {:>9.1} {:>9.1} {:>7.3} {:>7.3} {:>7.3} {:>7.3}",
+            r.label,
+            v.v * 1e-3,
+            v.m * 1e-3,
+            v.t * 1e-3,
+            v.n * 1e-3,
+            v.t_skin * 1e3,
+            v.t_front * 1e3,
+            v.t_rear * 1e3,
+            v.t_rib * 1e3
+        );
+    }
+    if !outputs.is_empty() {
+        let _ = writeln!(s, "\nwrote: {}", outputs.join(", "));
+    }
+    s
+}

@@ -3,6 +3,7 @@
 
 use rust_xlsxwriter::{DocProperties, ExcelDateTime, Workbook, Worksheet, XlsxError};
 
+use crate::methods::baruna_thesis::ComparisonRow;
 use crate::methods::standard::StandardResult;
 use crate::model::Aircraft;
 use crate::report::sheet::{write_table, Column, Formats, NumberFormat as F, Value};
@@ -31,8 +32,15 @@ const COMPONENTS: [(&str, &str); 5] = [
     ("rib", "rib web"),
 ];
 
+/// What a standard workbook shows beside the sizing, when available.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Extras<'a> {
+    /// The method comparison (inputs with `Legacy` sheets).
+    pub comparison: Option<&'a [ComparisonRow]>,
+}
+
 /// Build the workbook bytes.
-pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str) -> Result<Vec<u8>, XlsxError> {
+pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str, extras: &Extras) -> Result<Vec<u8>, XlsxError> {
     let mut wb = Workbook::new();
     wb.set_properties(&fixed_properties(&format!("{} wing-box sizing", ac.name))?);
     let fm = Formats::default();
@@ -46,6 +54,9 @@ pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str) -> Resu
     sizing_sheet(add_sheet(&mut wb, "Sizing")?, &fm, ac, r, &ids)?;
     margins_sheet(add_sheet(&mut wb, "Margins")?, &fm, ac, r, &ids)?;
     mass_sheet(add_sheet(&mut wb, "Mass")?, &fm, ac, r)?;
+    if let Some(rows) = extras.comparison {
+        crate::report::method_sheet::method_sheet(add_sheet(&mut wb, "Method")?, &fm, rows)?;
+    }
     wb.save_to_buffer()
 }
 

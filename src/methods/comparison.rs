@@ -1,0 +1,54 @@
+//! The method comparison of the `Method` sheet and the `method_comparison` JSON array: the
+//! thesis as printed, each quirk corrected alone, all corrected (method `baruna-thesis`), and
+//! method `standard` on the same aircraft with the case `thesis-3.15g`.
+
+use crate::error::{Error, Result};
+use crate::methods::baruna_thesis::{method_comparison, ComparisonRow, RootValues};
+use crate::methods::{cases, standard};
+use crate::model::legacy::LegacyInputs;
+use crate::model::Aircraft;
+
+/// The explicit case the thesis comparison uses for method `standard`.
+pub const THESIS_CASE_ID: &str = "thesis-3.15g";
+
+/// Root values of method `standard` on `ac` with the single explicit case `case_id`
+/// (`None` when the aircraft has no such case): V, M, T at the root station, the upper-cover
+/// compression N, and the sized upper skin, webs and rib at the root.
+pub fn standard_root_row(ac: &Aircraft, case_id: &str) -> Result<Option<ComparisonRow>> {
+    let Some(case) = cases::explicit_cases(ac).into_iter().find(|c| c.id.eq_ignore_ascii_case(case_id)) else {
+        return Ok(None);
+    };
+    let r = standard::run(ac, vec![case])?;
+    let l = &r.loads.cases[0];
+    let s = &r.sizing;
+    let root = RootValues {
+        v: l.v_n[0],
+        m: l.m_nm[0],
+        t: l.t_nm[0],
+        n: s.loads.upper[0].compression_npm,
+        t_skin: s.sized.skin_upper[0].thickness_m,
+        t_front: s.sized.web_front[0].thickness_m,
+        t_rear: s.sized.web_rear[0].thickness_m,
+        t_rib: s.sized.rib[0].thickness_m,
+    };
+    Ok(Some(ComparisonRow {
+        label: format!("(d) method standard, case {case_id}"),
+        quirks: None,
+        root,
+        note: Some(format!(
+            "the real aircraft of the Stations sheet (weight-statement wing mass, wing tanks, engines forward of the wing, \
+             lift and inertia offsets in the torque, strength and stability criteria, standard gauges), ultimate = limit × {}",
+            ac.safety_factor
+        )),
+    }))
+}
+
+/// Rows (a)–(c) from the legacy inputs, then (d) from method `standard` when the aircraft has
+/// the case [`THESIS_CASE_ID`].
+pub fn full_comparison(ac: &Aircraft, legacy: &LegacyInputs) -> Result<Vec<ComparisonRow>> {
+    let mut rows = method_comparison(legacy).map_err(|e| Error::Model(format!("method baruna-thesis: {e}")))?;
+    if let Some(d) = standard_root_row(ac, THESIS_CASE_ID)? {
+        rows.push(d);
+    }
+    Ok(rows)
+}

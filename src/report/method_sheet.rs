@@ -1,0 +1,55 @@
+//! The `Method` sheet: root values of the thesis as printed, each quirk corrected alone, all
+//! corrected, and method `standard` — so a reader sees how much each mistake moved each number.
+
+use rust_xlsxwriter::{Worksheet, XlsxError};
+
+use crate::methods::baruna_thesis::ComparisonRow;
+use crate::report::sheet::{write_table, Column, Formats, NumberFormat as F, Value};
+
+/// The columns of the comparison table.
+pub fn comparison_columns() -> Vec<Column> {
+    vec![
+        Column::new("variant", "", F::General, "(a) the thesis sheet as printed; (b) one quirk corrected alone (FINDINGS §5 item in `wingbox quirks`); (c) all corrected; (d) method standard on the same aircraft, case thesis-3.15g"),
+        Column::new("V", "kN", F::Fixed(1), "Root shear"),
+        Column::new("M", "kN m", F::Fixed(1), "Root bending moment"),
+        Column::new("T", "kN m", F::Fixed(3), "Root torque (the thesis shows the value at its root row, which is 0: its torque is per strip)"),
+        Column::new("N", "kN/m", F::Fixed(2), "Root cover running load (thesis: its 'Compressive Load'; standard: upper cover compression M/(b h))"),
+        Column::new("t_skin", "mm", F::Fixed(3), "Root skin thickness (standard: upper skin, rounded to a gauge)"),
+        Column::new("t_front", "mm", F::Fixed(3), "Root front spar web"),
+        Column::new("t_rear", "mm", F::Fixed(3), "Root rear spar web"),
+        Column::new("t_rib", "mm", F::Fixed(3), "Root rib"),
+        Column::new("note", "", F::General, "How to read the row"),
+    ]
+}
+
+/// Write the comparison table at `row0`; returns the next free row.
+pub fn write_comparison(ws: &mut Worksheet, fm: &Formats, row0: u32, rows: &[ComparisonRow]) -> Result<u32, XlsxError> {
+    let cols = comparison_columns();
+    let next = write_table(ws, fm, row0, &cols, rows.len(), |i, c| {
+        let r = &rows[i];
+        let v = &r.root;
+        match c {
+            0 => r.label.clone().into(),
+            1 => (v.v * 1e-3).into(),
+            2 => (v.m * 1e-3).into(),
+            3 => (v.t * 1e-3).into(),
+            4 => (v.n * 1e-3).into(),
+            5 => (v.t_skin * 1e3).into(),
+            6 => (v.t_front * 1e3).into(),
+            7 => (v.t_rear * 1e3).into(),
+            8 => (v.t_rib * 1e3).into(),
+            _ => r.note.clone().map_or(Value::Empty, Value::from),
+        }
+    })?;
+    ws.set_column_width(0, 44)?;
+    ws.set_column_width(9, 60)?;
+    Ok(next)
+}
+
+/// The whole `Method` sheet.
+pub fn method_sheet(ws: &mut Worksheet, fm: &Formats, rows: &[ComparisonRow]) -> Result<(), XlsxError> {
+    ws.write_string_with_format(0, 0, "Method comparison: root values of the Baruna-1 thesis sheet and its corrections", &fm.title)?;
+    write_comparison(ws, fm, 2, rows)?;
+    ws.set_freeze_panes(3, 1)?;
+    Ok(())
+}
