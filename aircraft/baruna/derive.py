@@ -63,24 +63,27 @@ for s, r in zip(st, raw):
 
 with open(os.path.join(HERE, "Stations.csv"), "w", newline="") as f:
     wr = csv.writer(f, lineterminator="\n")
-    wr.writerow(["y [m]", "chord [m]", "x_le [m]", "cl [-]", "cm [-]", "h_front [m]", "h_rear [m]", "t_c [-]",
+    # spar depths come from the MS(1)-0317 airfoil (Aircraft parameter `airfoil`) scaled to
+    # t_c = 0.17; the thesis sheet's heights (hf, hr above) stay in the Legacy sheet
+    wr.writerow(["y [m]", "chord [m]", "x_le [m]", "cl [-]", "cm [-]", "t_c [-]",
                  "mass [kg/m]", "x_cg [-]", "t_skin_upper [mm]", "t_skin_lower [mm]", "t_web_front [mm]",
                  "t_web_rear [mm]", "t_rib [mm]"])
     for s in st:
         wr.writerow([f"{s['y']:.6f}", f"{s['c']:.9f}", f"{s['x_le']:.12f}", f"{s['cl']:.5f}", f"{s['cm']:.5f}",
-                     f"{s['hf']:.6f}", f"{s['hr']:.6f}", "0.17", f"{s['mass']:.6f}", "0.40",
+                     "0.17", f"{s['mass']:.6f}", "0.40",
                      "0.8", "0.8", "1.0", "1.0", "1.0"])
 
 # wing tanks (assumed span extent): fuselage side y = 2.5 m (fuselage width 5 m, Table 3.2) to
 # 85 % of the semi-span, split at the outboard engine; capacities in proportion to the box
-# volume b h dy in each, totalling the Table 3.7 wing fuel per side
+# volume b h dy in each, totalling the Table 3.7 wing fuel per side. The box width is 0.45 c
+# and the spar depths (from the airfoil) scale with c, so the box area is proportional to c^2.
 def box_area(y):
     k = max(j for j in range(len(st)) if st[j]["y"] <= y) if y < st[-1]["y"] else len(st) - 2
     k = min(k, len(st) - 2)
     p, q = st[k], st[k + 1]
     t = (y - p["y"]) / (q["y"] - p["y"])
-    lin = lambda key: p[key] + t * (q[key] - p[key])
-    return (REAR - FRONT) * lin("c") * 0.5 * (lin("hf") + lin("hr"))
+    c = p["c"] + t * (q["c"] - p["c"])
+    return c * c
 
 def volume(y0, y1, n=20000):
     h = (y1 - y0) / n
@@ -93,4 +96,4 @@ with open(os.path.join(HERE, "Fuel.csv"), "w", newline="") as f:
     wr.writerow(["tank", "y_start [m]", "y_end [m]", "capacity [kg]", "usable [-]"])
     for (name, a, b), v in zip(tanks, vols):
         wr.writerow([name, f"{a:.3f}", f"{b:.4f}", f"{FUEL_HALF * v / sum(vols):.3f}", "1.0"])
-print("stations", len(st), "K", K, "box volumes", vols, "m3; fuel per m3", FUEL_HALF / sum(vols))
+print("stations", len(st), "mass scale K", K, "tank c^2 integrals", vols)

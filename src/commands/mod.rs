@@ -1,6 +1,7 @@
 //! One module per verb: read the input, run the stages, write the outputs, return the exit code.
 
 pub mod convert;
+pub mod import;
 pub mod init;
 pub mod quirks;
 pub mod size;
@@ -41,6 +42,9 @@ pub fn run(cli: Cli) -> Result<i32> {
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),
         Command::Quirks => quirks::run(),
+        Command::Import { input, case, surface, half, length_unit, output } => {
+            import::run(&import::ImportOptions { input, case, surface, half, length_unit, output })
+        }
         Command::Convert { input, output } => convert::run(&input, &output),
         Command::Vn { input, output } => vn::run(&input, output.as_deref()),
     }

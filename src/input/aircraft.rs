@@ -2,9 +2,11 @@
 //! stations, fuel tanks, point masses, mass cases, explicit load cases and gauges. Every value
 //! is checked where it is read, so an error names its cell.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::error::{InputError, Location};
+use crate::input::aero::{map_to_stations, read_aero_file, AeroOptions, CaseSelector, HalfSelector, SurfaceSelector, TipRule};
+use crate::input::airfoil::{read_airfoil, Airfoil};
 use crate::input::parameters::{Parameters, AIRCRAFT_PARAMETERS};
 use crate::input::sheets::SheetSet;
 use crate::input::table::{Table, TableRow};
@@ -21,7 +23,7 @@ use crate::model::{
 pub const MAX_STATIONS: usize = 100_000;
 
 /// Read the model from `sheets`. `stem` names the aircraft when the sheet gives no name.
-pub fn build_aircraft(sheets: &SheetSet, stem: &str) -> Result<Aircraft, InputError> {
+pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<Aircraft, InputError> {
     let ac_table = sheets.required_table("Aircraft")?;
     let sheet_loc = Location::sheet(&ac_table.file, &ac_table.sheet);
     let p = Parameters::from_table(&ac_table, AIRCRAFT_PARAMETERS)?;
@@ -216,8 +218,25 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str) -> Result<Aircraft, InputEr
     };
     let layout = BoxLayout { front_spar_frac: front, rear_spar_frac: rear, reference_axis_frac };
 
+    let wing_airfoil = match p.text("airfoil") {
+        Some(name) => Some(read_airfoil_file(base_dir, &name, p.location("airfoil").cloned().unwrap_or_else(|| sheet_loc.clone()))?),
+        None => None,
+    };
+    let aero_file = p.text("aero_file");
     let stations_table = sheets.required_table("Stations")?;
-    let stations = read_stations(&stations_table, span_m, &layout, &mut warnings)?;
+    let sources = StationSources { aero: aero_file.is_some(), wing_airfoil: wing_airfoil.as_ref(), base_dir };
+    let mut stations = read_stations(&stations_table, span_m, &layout, &sources, &mut warnings)?;
+    if let Some(name) = aero_file {
+        let loc = p.location("aero_file").cloned().unwrap_or_else(|| sheet_loc.clone());
+        let options = aero_options(&p, &sheet_loc)?;
+        let tip = match p.text("aero_tip").map(|t| t.to_ascii_lowercase()) {
+            None => TipRule::Hold,
+            Some(t) if t == "hold" => TipRule::Hold,
+            Some(t) if t == "zero" => TipRule::ToZeroAtTipEdge,
+            Some(_) => return Err(option("aero_tip", "hold or zero")),
+        };
+        apply_aero_file(&mut stations, &stations_table, base_dir, &name, loc, &options, tip, &mut warnings)?;
+    }
     let semi_span = 0.5 * span_m;
     if let Some(last) = stations.last() {
         let tol = 1e-6 * semi_span;
@@ -316,9 +335,130 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str) -> Result<Aircraft, InputEr
     })
 }
 
+/// Read an airfoil file named in a cell, relative to `base_dir`; errors point at the cell.
+fn read_airfoil_file(base_dir: &Path, name: &str, cell: Location) -> Result<Airfoil, InputError> {
+    let path = base_dir.join(name);
+    let bytes = std::fs::read(&path)
+        .map_err(|e| InputError::new(cell.clone(), format!("cannot read the airfoil file '{}': {e}", path.display())))?;
+    read_airfoil(&bytes, &path.display().to_string())
+}
+
+/// The folder against which file names inside an input resolve: the folder holding the
+/// workbook, or holding the CSV folder (so `aircraft/baruna.xlsx` and `aircraft/baruna/` both
+/// resolve `airfoils/ms317.dat` to `aircraft/airfoils/ms317.dat`).
+pub fn base_dir(input: &Path) -> PathBuf {
+    match input.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
 /// The aircraft name default: the input's file stem (`aircraft/baruna.xlsx` -> `baruna`).
 pub fn file_stem(path: &Path) -> String {
     path.file_stem().and_then(|s| s.to_str()).unwrap_or("aircraft").to_string()
+}
+
+/// The aero-file selection parameters: `aero_case` (1-based index, or `alpha=…, mach=…,
+/// beta=…`), `aero_surface` (number or name), `aero_half` (auto, starboard, port) and
+/// `aero_length_unit` (the unit of the file's lengths, e.g. `ft`; VSPAERO and AVL files carry
+/// none).
+fn aero_options(p: &Parameters, sheet_loc: &Location) -> Result<AeroOptions, InputError> {
+    let at = |name: &str| p.location(name).cloned().unwrap_or_else(|| sheet_loc.clone());
+    let mut o = AeroOptions::default();
+    if let Some(c) = p.text("aero_case") {
+        o.case = parse_case_selector(&c).map_err(|m| InputError::new(at("aero_case"), m))?;
+    }
+    if let Some(sf) = p.text("aero_surface") {
+        o.surface = match sf.trim().parse::<i64>() {
+            Ok(n) => SurfaceSelector::Number(n),
+            Err(_) => SurfaceSelector::Name(sf.trim().to_string()),
+        };
+    }
+    if let Some(h) = p.text("aero_half") {
+        o.half = match h.trim().to_ascii_lowercase().as_str() {
+            "auto" => HalfSelector::Auto,
+            "starboard" | "right" => HalfSelector::Starboard,
+            "port" | "left" => HalfSelector::Port,
+            _ => return Err(InputError::new(at("aero_half"), format!("expected auto, starboard or port in parameter 'aero_half', found \"{h}\""))),
+        };
+    }
+    if let Some(u) = p.text("aero_length_unit") {
+        o.length_unit_m = crate::input::units::to_si(1.0, Some(&u), D::Length)
+            .map_err(|m| InputError::new(at("aero_length_unit"), format!("parameter 'aero_length_unit': {m}")))?;
+    }
+    Ok(o)
+}
+
+/// `3` (1-based case index) or `alpha=5, mach=0.2, beta=0` (any subset).
+pub fn parse_case_selector(text: &str) -> Result<CaseSelector, String> {
+    let t = text.trim();
+    if let Ok(i) = t.parse::<usize>() {
+        return if i >= 1 { Ok(CaseSelector::Index(i)) } else { Err("case numbers start at 1".into()) };
+    }
+    let (mut alpha_deg, mut mach, mut beta_deg) = (None, None, None);
+    for part in t.split([',', ';']).map(str::trim).filter(|s| !s.is_empty()) {
+        let (k, v) = part.split_once('=').ok_or_else(|| format!("expected a case number or key=value pairs such as 'alpha=5', found \"{part}\""))?;
+        let v: f64 = crate::input::table::parse_number(v).ok_or_else(|| format!("expected a number after '{}=', found \"{}\"", k.trim(), v.trim()))?;
+        match k.trim().to_ascii_lowercase().as_str() {
+            "alpha" | "aoa" => alpha_deg = Some(v),
+            "mach" => mach = Some(v),
+            "beta" => beta_deg = Some(v),
+            other => return Err(format!("unknown case key '{other}' (expected alpha, mach or beta)")),
+        }
+    }
+    Ok(CaseSelector::Condition { alpha_deg, mach, beta_deg })
+}
+
+/// Replace the stations' cl (and cm, when the Stations sheet has no cm column and the file
+/// has one) by the aero file's span loading mapped onto the station y
+/// ([`map_to_stations`]); report the lift integral before and after the mapping.
+#[allow(clippy::too_many_arguments)]
+fn apply_aero_file(
+    stations: &mut [Station],
+    t: &Table,
+    base_dir: &Path,
+    name: &str,
+    loc: Location,
+    options: &AeroOptions,
+    tip: TipRule,
+    warnings: &mut Vec<String>,
+) -> Result<(), InputError> {
+    let path = base_dir.join(name);
+    let mut aero = read_aero_file(&path, options).map_err(|e| match e {
+        crate::error::Error::Input(ie) => ie,
+        other => InputError::new(loc.clone(), format!("cannot read the aero file: {other}")),
+    })?;
+    // a VSPAERO Cmy is about the reference point of its case header: bring it to c/4
+    // with the planform's leading edge and chord at each strip
+    if matches!(aero.cm_reference, Some(crate::input::aero::CmReference::Point { .. })) {
+        let st = stations.to_vec();
+        aero.transfer_cm_to_quarter_chord(|y| interpolate_station(&st, y, |s| s.x_le_m + 0.25 * s.chord_m));
+    }
+    let y: Vec<f64> = stations.iter().map(|s| s.y_m).collect();
+    let mapped = map_to_stations(&aero, &y, tip)?;
+    let chords: Vec<f64> = stations.iter().map(|s| s.chord_m).collect();
+    for (s, cl) in stations.iter_mut().zip(mapped.cl_for_chords(&chords)) {
+        s.cl = cl.unwrap_or(0.0);
+    }
+    if t.find("cm").is_none() {
+        if let Some(cm) = &mapped.cm {
+            for (s, v) in stations.iter_mut().zip(cm) {
+                s.cm = *v;
+            }
+        }
+    }
+    warnings.push(format!(
+        "aero_file {}: {} {}, {} strips ({}); half-wing ∫cl·c dy = {:.6} m² from the strips, {:.6} m² on the stations ({:+.3} %)",
+        path.display(),
+        aero.format.name(),
+        aero.case_description,
+        aero.strips.len(),
+        aero.surface_description,
+        mapped.strips_integral_m2,
+        mapped.stations_integral_m2,
+        100.0 * mapped.relative_change()
+    ));
+    Ok(())
 }
 
 /// A check on a value read from a table cell.
@@ -330,10 +470,21 @@ fn check(table: &Table, row: &TableRow, col: usize, ok: bool, message: impl FnOn
     }
 }
 
+/// Where station quantities may come from besides the Stations sheet.
+struct StationSources<'a> {
+    /// An aero file supplies cl (and cm): the `cl` column is then optional.
+    aero: bool,
+    /// The `airfoil` parameter: one section for the whole wing (spar depths).
+    wing_airfoil: Option<&'a Airfoil>,
+    /// Folder against which per-station `airfoil` paths resolve.
+    base_dir: &'a Path,
+}
+
 fn read_stations(
     t: &Table,
     span_m: f64,
     layout: &BoxLayout,
+    sources: &StationSources,
     warnings: &mut Vec<String>,
 ) -> Result<Vec<Station>, InputError> {
     if t.rows.len() < 2 {
@@ -367,22 +518,32 @@ fn read_stations(
         }
     };
     let chord = t.require("chord", "chord [m]")?;
-    let cl = t.require("cl", "cl [-]")?;
+    let cl = match t.find("cl") {
+        Some(c) => Some(c),
+        None if sources.aero => None,
+        None => return Err(t.missing("cl", "cl [-]").with_hint("give a 'cl [-]' column, or the Aircraft parameter aero_file")),
+    };
     let opt = |k: &str| t.find(k);
     let (x_le, cm, x_ac, hf, hr, tc, mass, x_cg) =
         (opt("x_le"), opt("cm"), opt("x_ac"), opt("h_front"), opt("h_rear"), opt("t_c"), opt("mass"), opt("x_cg"));
+    let airfoil_col = opt("airfoil");
+    if cl.is_some() && sources.aero {
+        warnings.push(format!("{}: {}: the cl column is replaced by the aero_file's span loading", t.file, t.sheet));
+    }
     match (hf, hr) {
         (Some(_), None) => return Err(t.missing("h_rear", "h_rear [m]")),
         (None, Some(_)) => return Err(t.missing("h_front", "h_front [m]")),
         _ => {}
     }
-    if hf.is_none() && tc.is_none() {
+    let from_airfoil = hf.is_none() && (airfoil_col.is_some() || sources.wing_airfoil.is_some());
+    if hf.is_none() && tc.is_none() && !from_airfoil {
         return Err(InputError::new(
             Location::sheet(&t.file, &t.sheet).with_row(t.header_row),
-            "missing spar depths: expected columns 'h_front [m]' and 'h_rear [m]', or 't_c [-]'",
+            "missing spar depths: expected columns 'h_front [m]' and 'h_rear [m]', or 't_c [-]', or an airfoil (column 'airfoil' or parameter 'airfoil')",
         ));
     }
-    if hf.is_none() {
+    let mut airfoil_cache: Vec<(String, Airfoil)> = Vec::new();
+    if hf.is_none() && !from_airfoil {
         warnings.push(format!(
             "spar depths from t_c with the NACA 4-digit thickness form: h_front = {:.4}·t_c·c, h_rear = {:.4}·t_c·c",
             naca4_thickness_shape(layout.front_spar_frac),
@@ -415,8 +576,44 @@ fn read_stations(
         }
         let chord_m = t.required_number(row, chord, D::Length)?;
         check(t, row, chord, chord_m > 0.0, || format!("expected a positive chord, found {chord_m}"))?;
-        let cl_v = t.required_number(row, cl, D::Dimensionless)?;
+        // with an aero file the section lift comes from it (apply_aero_file)
+        let cl_v = match (cl, sources.aero) {
+            (Some(c), false) => t.required_number(row, c, D::Dimensionless)?,
+            _ => 0.0,
+        };
         let (h_front_m, h_rear_m) = match (hf, hr) {
+            _ if from_airfoil => {
+                let section: &Airfoil = match airfoil_col.map(|c| t.text(row, c)).transpose()?.flatten() {
+                    Some(name) => {
+                        let idx = match airfoil_cache.iter().position(|(n, _)| *n == name) {
+                            Some(i) => i,
+                            None => {
+                                let loc = t.location(row, airfoil_col.unwrap_or(0));
+                                airfoil_cache.push((name.clone(), read_airfoil_file(sources.base_dir, &name, loc)?));
+                                airfoil_cache.len() - 1
+                            }
+                        };
+                        match airfoil_cache.get(idx) {
+                            Some((_, a)) => a,
+                            None => return Err(InputError::new(t.location(row, airfoil_col.unwrap_or(0)), "airfoil cache out of step")),
+                        }
+                    }
+                    None => sources.wing_airfoil.ok_or_else(|| {
+                        InputError::new(
+                            t.location(row, airfoil_col.unwrap_or(0)),
+                            "expected an airfoil file name (or the Aircraft parameter 'airfoil'), found an empty cell",
+                        )
+                    })?,
+                };
+                let t_c = match tc {
+                    Some(c) => t.number(row, c, D::Dimensionless)?,
+                    None => None,
+                };
+                let d = section
+                    .spar_depths(chord_m, layout.front_spar_frac, layout.rear_spar_frac, t_c)
+                    .map_err(|m| InputError::new(t.location(row, chord), m))?;
+                (d.h_front_m, d.h_rear_m)
+            }
             (Some(f), Some(r)) => {
                 let a = t.required_number(row, f, D::Length)?;
                 let b = t.required_number(row, r, D::Length)?;

@@ -37,7 +37,7 @@ pub struct InputBundle {
 /// Read and check an aircraft workbook or CSV folder.
 pub fn read_input(path: &Path) -> Result<InputBundle, Error> {
     let sheets = sheets::read_sheets(path)?;
-    let aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path))?;
+    let aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path), &aircraft::base_dir(path))?;
     let legacy = legacy::read_legacy(&sheets)?;
     Ok(InputBundle { aircraft, sheets, legacy })
 }

@@ -76,7 +76,12 @@ pub const AIRCRAFT_PARAMETERS: &[ParamSpec] = &[
     ParamSpec { name: "wing_lift_fraction", kind: Number(D::Dimensionless), meaning: "share of n·W carried by the wing panels (default 1.0)" },
     ParamSpec { name: "lift_scaling", kind: Text, meaning: "trim or as-given (default trim)" },
     ParamSpec { name: "aero_file", kind: Text, meaning: "VSPAERO .lod, XFLR5 or AVL file with cl·c along y" },
-    ParamSpec { name: "airfoil", kind: Text, meaning: "airfoil coordinate file for the whole wing (spar depths)" },
+    ParamSpec { name: "aero_case", kind: Text, meaning: "case of the aero file: 1-based number, or alpha=…, mach=…, beta=… (default the first)" },
+    ParamSpec { name: "aero_surface", kind: Text, meaning: "surface of the aero file: number or name (default the first)" },
+    ParamSpec { name: "aero_half", kind: Text, meaning: "auto, starboard or port half of the aero file (default auto)" },
+    ParamSpec { name: "aero_length_unit", kind: Text, meaning: "unit of the aero file's lengths, e.g. ft (default m; VSPAERO and AVL files carry none)" },
+    ParamSpec { name: "aero_tip", kind: Text, meaning: "span loading outboard of the last strip centre: hold or zero (default hold)" },
+    ParamSpec { name: "airfoil", kind: Text, meaning: "airfoil coordinate file for the whole wing (spar depths at the spar positions, scaled by t_c when given)" },
     ParamSpec { name: "method", kind: Text, meaning: "standard or baruna-thesis (default standard)" },
     ParamSpec { name: "cases", kind: Text, meaning: "generated, explicit or both (default generated)" },
 ];
