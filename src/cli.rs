@@ -66,6 +66,19 @@ pub enum Command {
         /// Do not print the summary.
         #[arg(short, long)]
         quiet: bool,
+        /// Write the condensed beam of each mass case (CSV and NASTRAN bulk data) to this folder.
+        #[arg(long, value_name = "DIR")]
+        beam_export: Option<PathBuf>,
+        /// Iterate loads and wing mass: the structure mass in the loads becomes the sized box
+        /// (× mass factors) plus the Stations `nonstructural_mass`, until it settles.
+        #[arg(long)]
+        iterate: bool,
+        /// Relative wing-mass change at which the iteration stops.
+        #[arg(long, default_value_t = 1e-4)]
+        tolerance: f64,
+        /// Largest number of sizings of the iteration.
+        #[arg(long, default_value_t = 30)]
+        max_iterations: usize,
     },
     /// Read and check an input without sizing.
     Validate {

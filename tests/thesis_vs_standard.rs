@@ -56,6 +56,7 @@ fn all_quirks_off_matches_standard_loads_at_the_root() {
             h_rear_m: r.h_rear_m,
             mass_kg_per_m: k_mass * s,
             x_cg_frac: axis,
+            nonstructural_kg_per_m: 0.0,
             design: Default::default(),
             source_row: 0,
         })

@@ -35,6 +35,7 @@
 
 pub mod assembly;
 pub mod element;
+pub mod from_aircraft;
 pub mod model;
 pub mod modes;
 pub mod static_solve;

@@ -29,7 +29,7 @@ pub fn load_cases(ac: &Aircraft) -> Result<(Option<Envelope>, Vec<LoadCase>)> {
 /// (0, or 2 when `--check-design` finds a negative margin).
 pub fn run(cli: Cli) -> Result<i32> {
     match cli.command {
-        Command::Size { input, output, json, method, quirks, cases, check_design, quiet } => size::run(size::SizeOptions {
+        Command::Size { input, output, json, method, quirks, cases, check_design, quiet, beam_export, iterate, tolerance, max_iterations } => size::run(size::SizeOptions {
             input,
             output,
             json,
@@ -38,6 +38,10 @@ pub fn run(cli: Cli) -> Result<i32> {
             cases,
             check_design,
             quiet,
+            beam_export,
+            iterate,
+            iterate_tolerance: tolerance,
+            iterate_max: max_iterations,
         }),
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),

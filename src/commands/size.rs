@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use crate::cli::{CasesArg, MethodArg};
 use crate::error::{Error, Result};
 use crate::methods::baruna_thesis::{self, Quirks};
-use crate::methods::{comparison, standard};
+use crate::methods::{comparison, iterate, standard, structure};
 use crate::model::{CasesMode, MethodKind};
 use crate::report;
 
@@ -28,6 +28,30 @@ pub struct SizeOptions {
     pub check_design: bool,
     /// No summary.
     pub quiet: bool,
+    /// Folder for the beam exports (CSV and NASTRAN bulk data per mass case).
+    pub beam_export: Option<PathBuf>,
+    /// Iterate loads and structure mass.
+    pub iterate: bool,
+    /// Iteration tolerance (relative wing-mass change).
+    pub iterate_tolerance: f64,
+    /// Iteration limit.
+    pub iterate_max: usize,
+}
+
+/// Write the condensed beam of each mass case as CSV (stations, point masses) and NASTRAN bulk
+/// data: `<stem>-beam-<mass case>.csv`, `…-masses.csv`, `….bdf`.
+fn write_beam_exports(dir: &Path, ac: &crate::model::Aircraft, s: &structure::StructureResult, input: &Path) -> Result<()> {
+    use crate::report::beam_export::{beam_csv, nastran_bulk_data, point_masses_csv, NastranOptions};
+    let stem = crate::input::aircraft::file_stem(input);
+    let opts = NastranOptions { e_ref_pa: ac.materials.skin.e_pa, g_ref_pa: ac.materials.skin.g_pa, ..NastranOptions::default() };
+    for (mass_case, beam) in &s.beams {
+        let base = format!("{stem}-beam-{mass_case}");
+        let err = |e: crate::beam::BeamError| Error::Output { path: dir.join(&base).display().to_string(), message: e.to_string() };
+        report::files::write_atomic(&dir.join(format!("{base}.csv")), beam_csv(beam).map_err(err)?.as_bytes(), &[input])?;
+        report::files::write_atomic(&dir.join(format!("{base}-masses.csv")), point_masses_csv(beam).map_err(err)?.as_bytes(), &[input])?;
+        report::files::write_atomic(&dir.join(format!("{base}.bdf")), nastran_bulk_data(beam, &opts).map_err(err)?.as_bytes(), &[input])?;
+    }
+    Ok(())
 }
 
 /// The default output workbook: `outputs/<stem>-sized.xlsx`.
@@ -92,17 +116,33 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
         return Err(Error::Usage("--quirk applies to method baruna-thesis only (add --method baruna-thesis)".into()));
     }
     let (envelope, selected) = super::load_cases(&ac)?;
-    let mut result = standard::run(&ac, selected)?;
+    let mut history = None;
+    let mut result = if opts.iterate {
+        let it = iterate::iterate(&ac, &selected, iterate::IterationSettings { tolerance: opts.iterate_tolerance, max_iterations: opts.iterate_max })?;
+        ac = it.aircraft;
+        history = Some((it.history, it.converged));
+        it.result
+    } else {
+        standard::run(&ac, selected)?
+    };
     if let Some(env) = &envelope {
         let mut w = env.warnings.clone();
         w.append(&mut result.warnings);
         result.warnings = w;
     }
+    let structure = structure::analyse(&ac, &result)?;
+    result.warnings.extend(structure.warnings.iter().cloned());
+    if let Some(dir) = &opts.beam_export {
+        write_beam_exports(dir, &ac, &structure, &opts.input)?;
+    }
     let extras = report::workbook::Extras { comparison: comparison.as_deref() };
     let book = report::workbook::standard_workbook(&ac, &result, &input_name, &extras);
     let written = write_outputs(&opts, book, || {
         let vn = envelope.as_ref().and_then(|e| serde_json::to_value(&e.diagrams).ok()).unwrap_or(serde_json::Value::Array(vec![]));
-        let mut extra = vec![("vn".to_string(), vn)];
+        let mut extra = vec![("vn".to_string(), vn), ("stiffness".to_string(), report::json::stiffness(&structure))];
+        if let Some((h, converged)) = &history {
+            extra.push(("iteration".to_string(), serde_json::json!({"converged": converged, "history": h})));
+        }
         if let Some(rows) = &comparison {
             extra.push(("method_comparison".to_string(), report::json::method_comparison(rows)));
         }
@@ -110,6 +150,10 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
     })?;
     if !opts.quiet {
         print!("{}", report::summary::standard_summary(&ac, &result, &input_name, &written));
+        print!("{}", report::summary::structure_summary(&ac, &structure));
+        if let Some((h, converged)) = &history {
+            print!("{}", report::summary::iteration_summary(h, *converged));
+        }
     }
     let negative_design = result
         .sizing

@@ -192,6 +192,17 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         web_m: k("min_gauge_web", 0.5e-3)?,
         rib_m: k("min_gauge_rib", 0.5e-3)?,
     };
+    let factor = |n: &str| -> Result<f64, InputError> {
+        match p.number(n)? {
+            Some(v) => in_range(n, v, 1.0, 10.0, "a factor between 1 and 10"),
+            None => Ok(1.0),
+        }
+    };
+    let mass_factors = crate::model::MassFactors {
+        covers: factor("mass_factor_covers")?,
+        webs: factor("mass_factor_webs")?,
+        ribs: factor("mass_factor_ribs")?,
+    };
     let wing_lift_fraction = match p.number("wing_lift_fraction")? {
         Some(v) => in_range("wing_lift_fraction", v, 0.0, 2.0, "a fraction between 0 and 2")?,
         None => 1.0,
@@ -322,6 +333,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         buckling,
         min_gauge,
         gauges,
+        mass_factors,
         wing_lift_fraction,
         lift_scaling,
         method,
@@ -526,6 +538,7 @@ fn read_stations(
     let opt = |k: &str| t.find(k);
     let (x_le, cm, x_ac, hf, hr, tc, mass, x_cg) =
         (opt("x_le"), opt("cm"), opt("x_ac"), opt("h_front"), opt("h_rear"), opt("t_c"), opt("mass"), opt("x_cg"));
+    let nonstructural = opt("nonstructural_mass");
     let airfoil_col = opt("airfoil");
     if cl.is_some() && sources.aero {
         warnings.push(format!("{}: {}: the cl column is replaced by the aero_file's span loading", t.file, t.sheet));
@@ -643,6 +656,10 @@ fn read_stations(
         if let Some(c) = mass {
             check(t, row, c, mass_kg_per_m >= 0.0, || format!("expected a mass per span ≥ 0, found {mass_kg_per_m}"))?;
         }
+        let nonstructural_kg_per_m = num(row, nonstructural, D::MassPerLength, 0.0)?;
+        if let Some(c) = nonstructural {
+            check(t, row, c, nonstructural_kg_per_m >= 0.0, || format!("expected a mass per span ≥ 0, found {nonstructural_kg_per_m}"))?;
+        }
         let design_at = |i: usize| -> Result<Option<f64>, InputError> {
             match design_cols[i] {
                 Some(c) => {
@@ -673,6 +690,7 @@ fn read_stations(
             h_rear_m,
             mass_kg_per_m,
             x_cg_frac: num(row, x_cg, D::Dimensionless, 0.40)?,
+            nonstructural_kg_per_m,
             design,
             source_row: row.sheet_row,
         });

@@ -3,4 +3,6 @@
 pub mod baruna_thesis;
 pub mod cases;
 pub mod comparison;
+pub mod iterate;
 pub mod standard;
+pub mod structure;

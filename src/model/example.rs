@@ -30,6 +30,7 @@ pub fn rectangular_wing(n_stations: usize) -> Aircraft {
             h_rear_m: 0.24,
             mass_kg_per_m: 0.0,
             x_cg_frac: 0.40,
+            nonstructural_kg_per_m: 0.0,
             design: DesignThickness::default(),
             source_row: 0,
         })
@@ -63,6 +64,7 @@ pub fn rectangular_wing(n_stations: usize) -> Aircraft {
         buckling: BucklingCoefficients { k_skin: 3.62, k_web: 4.83, k_rib: 3.62 },
         min_gauge: ComponentGauges { skin_m: 0.5e-3, web_m: 0.5e-3, rib_m: 0.5e-3 },
         gauges: StandardGauges::default(),
+        mass_factors: MassFactors::default(),
         wing_lift_fraction: 1.0,
         lift_scaling: LiftScaling::Trim,
         method: MethodKind::Standard,

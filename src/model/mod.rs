@@ -207,6 +207,24 @@ pub struct StandardGauges {
     pub rib_m: Vec<f64>,
 }
 
+/// Factors on the sized box mass for non-optimum and secondary structure (joints, fasteners,
+/// cut-outs, leading- and trailing-edge attachments), per component; 1 = the ideal box.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MassFactors {
+    /// Covers (skins and stringers).
+    pub covers: f64,
+    /// Spar webs.
+    pub webs: f64,
+    /// Ribs.
+    pub ribs: f64,
+}
+
+impl Default for MassFactors {
+    fn default() -> Self {
+        MassFactors { covers: 1.0, webs: 1.0, ribs: 1.0 }
+    }
+}
+
 /// An explicit load case as given in the `LoadCases` sheet.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LoadCaseSpec {
@@ -271,6 +289,8 @@ pub struct Aircraft {
     pub min_gauge: ComponentGauges,
     /// Standard gauges (rounding up).
     pub gauges: StandardGauges,
+    /// Non-optimum and secondary mass factors on the sized box.
+    pub mass_factors: MassFactors,
     /// Share of n·W carried by the two wing panels.
     pub wing_lift_fraction: f64,
     /// Trimmed or as-given lift.

@@ -52,6 +52,10 @@ pub struct Station {
     pub mass_kg_per_m: f64,
     /// Chordwise centre of that mass, fraction of chord [-].
     pub x_cg_frac: f64,
+    /// The part of `mass` that is not wing-box structure (systems, leading and trailing edges,
+    /// fuel system…) [kg/m]: what the mass iteration keeps when it replaces the structure by
+    /// the sized box.
+    pub nonstructural_kg_per_m: f64,
     /// As-designed thicknesses (optional).
     pub design: DesignThickness,
     /// 1-based row of the Stations sheet it came from (0 for generated stations).

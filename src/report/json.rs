@@ -186,6 +186,15 @@ pub fn standard_document(ac: &Aircraft, r: &StandardResult, extra: Vec<(String, 
         "upper_cover": num(m.upper_cover_kg), "lower_cover": num(m.lower_cover_kg), "webs": num(m.webs_kg),
         "ribs": num(m.ribs_kg), "half_wing": num(m.half_wing_kg), "wing": num(m.wing_kg),
         "input_wing": num(m.input_wing_mass_kg),
+        "factored_wing": num(m.factored_wing_kg),
+        "mass_factors": {"covers": num(ac.mass_factors.covers), "webs": num(ac.mass_factors.webs), "ribs": num(ac.mass_factors.ribs)},
+        "per_station": {
+            "upper_skin": nums(m.per_span.iter().map(|p| p.upper_skin)),
+            "lower_skin": nums(m.per_span.iter().map(|p| p.lower_skin)),
+            "stringers": nums(m.per_span.iter().map(|p| p.stringers)),
+            "webs": nums(m.per_span.iter().map(|p| p.webs)),
+            "ribs": nums(m.per_span.iter().map(|p| p.ribs)),
+        },
     });
     if let Some(d) = &sz.design_mass {
         mass["design_wing"] = num(d.wing_kg);
@@ -243,4 +252,55 @@ pub fn thesis_document(
         "method_comparison": method_comparison(comparison),
         "warnings": warnings,
     })
+}
+
+/// The `stiffness` object: EI, GJ, EA per station (sized, and as-designed when given), the
+/// deflection and twist of the static cases at limit load, and the first frequencies.
+pub fn stiffness(s: &crate::methods::structure::StructureResult) -> Value {
+    let col = |f: &dyn Fn(&crate::sizing::stiffness::SectionStiffness) -> f64, v: &[crate::sizing::stiffness::SectionStiffness]| {
+        nums(v.iter().map(f))
+    };
+    let mut out = Map::new();
+    out.insert("axis".into(), nums(s.axis_m.iter().copied()));
+    out.insert("EI".into(), col(&|k| k.ei_nm2, &s.stiffness));
+    out.insert("GJ".into(), col(&|k| k.gj_nm2, &s.stiffness));
+    out.insert("EA".into(), col(&|k| k.ea_n, &s.stiffness));
+    out.insert("EI_edge".into(), col(&|k| k.ei_edge_nm2, &s.stiffness));
+    if let Some(d) = &s.design_stiffness {
+        out.insert(
+            "design".into(),
+            json!({"EI": col(&|k| k.ei_nm2, d), "GJ": col(&|k| k.gj_nm2, d), "EA": col(&|k| k.ea_n, d)}),
+        );
+    }
+    let mut deflection = Map::new();
+    let mut twist = Map::new();
+    for c in &s.statics {
+        deflection.insert(c.label.clone(), nums(c.solution.w_m.iter().copied()));
+        twist.insert(c.label.clone(), nums(c.solution.twist_rad.iter().copied()));
+    }
+    out.insert("deflection".into(), Value::Object(deflection));
+    out.insert("twist".into(), Value::Object(twist));
+    out.insert(
+        "static_cases".into(),
+        Value::Array(
+            s.statics
+                .iter()
+                .map(|c| {
+                    json!({"label": c.label, "case": c.case, "mass_case": c.mass_case,
+                           "tip_deflection": num(c.solution.tip_deflection_m), "tip_twist": num(c.solution.tip_twist_rad),
+                           "large_deflection": c.solution.large_deflection})
+                })
+                .collect(),
+        ),
+    );
+    out.insert(
+        "frequencies".into(),
+        Value::Array(
+            s.frequencies
+                .iter()
+                .map(|f| json!({"mass_case": f.mass_case, "bending": opt(f.bending_hz), "torsion": opt(f.torsion_hz), "beam_mass": num(f.beam_mass_kg)}))
+                .collect(),
+        ),
+    );
+    Value::Object(out)
 }

@@ -186,3 +186,47 @@ pub fn thesis_summary(
     }
     s
 }
+
+/// Stiffness, deflection and frequency lines for the summary.
+pub fn structure_summary(ac: &Aircraft, s: &crate::methods::structure::StructureResult) -> String {
+    let mut out = String::new();
+    let k0 = s.stiffness.first();
+    if let Some(k) = k0 {
+        let _ = writeln!(out, "\nstiffness at the root: EI {:.4e} N m², GJ {:.4e} N m², EA {:.4e} N", k.ei_nm2, k.gj_nm2, k.ea_n);
+    }
+    for c in &s.statics {
+        let _ = writeln!(
+            out,
+            "limit-load deflection, {} ({}): tip {:.3} m ({:.1} % of b/2), twist {:.3}°",
+            c.label,
+            c.case,
+            c.solution.tip_deflection_m,
+            100.0 * c.solution.tip_deflection_m / ac.semi_span_m(),
+            c.solution.tip_twist_rad.to_degrees()
+        );
+    }
+    for f in &s.frequencies {
+        let _ = writeln!(
+            out,
+            "first frequencies, {}: bending {} Hz, torsion {} Hz (half-wing beam {:.0} kg)",
+            f.mass_case,
+            f.bending_hz.map_or("—".into(), |v| format!("{v:.3}")),
+            f.torsion_hz.map_or("—".into(), |v| format!("{v:.3}")),
+            f.beam_mass_kg
+        );
+    }
+    out
+}
+
+/// The mass-iteration history.
+pub fn iteration_summary(history: &[crate::methods::iterate::IterationStep], converged: bool) -> String {
+    let mut out = format!(
+        "\nmass iteration ({}, {} sizings): wing structure mass used → sized [kg]\n",
+        if converged { "converged" } else { "NOT converged" },
+        history.len()
+    );
+    for h in history {
+        let _ = writeln!(out, "  {:>3}: {:>10.1} → {:>10.1}  ({:+.3e})", h.iteration, h.wing_mass_used_kg, h.wing_mass_sized_kg, h.relative_change);
+    }
+    out
+}

@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::model::{Aircraft, BoxSection};
+use crate::model::{Aircraft, BoxSection, MassFactors};
 
 /// Thicknesses at one station for the mass roll-up [m].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -40,6 +40,10 @@ impl MassPerSpan {
     pub fn total(&self) -> f64 {
         self.upper_skin + self.lower_skin + self.stringers + self.webs + self.ribs
     }
+    /// Sum with the non-optimum and secondary mass factors of each component [kg/m].
+    pub fn factored(&self, f: &MassFactors) -> f64 {
+        f.covers * (self.upper_skin + self.lower_skin + self.stringers) + f.webs * self.webs + f.ribs * self.ribs
+    }
 }
 
 /// Mass of the box of one half wing and of the wing.
@@ -59,6 +63,8 @@ pub struct MassBreakdown {
     pub half_wing_kg: f64,
     /// Both wings [kg].
     pub wing_kg: f64,
+    /// Both wings with the non-optimum and secondary mass factors of each component [kg].
+    pub factored_wing_kg: f64,
     /// The wing structure mass of the input (Stations `mass`), both wings [kg].
     pub input_wing_mass_kg: f64,
 }
@@ -94,6 +100,7 @@ pub fn mass_breakdown(ac: &Aircraft, sections: &[BoxSection], t: &[StationThickn
     let ribs_kg = int(&|m| m.ribs);
     let half = upper_cover_kg + lower_cover_kg + webs_kg + ribs_kg;
     let input_half = integrate_trapezoid(&y, |i| ac.stations[i].mass_kg_per_m);
+    let factored_half = integrate_trapezoid(&y, |i| per_span[i].factored(&ac.mass_factors));
     MassBreakdown {
         per_span,
         upper_cover_kg,
@@ -102,6 +109,7 @@ pub fn mass_breakdown(ac: &Aircraft, sections: &[BoxSection], t: &[StationThickn
         ribs_kg,
         half_wing_kg: half,
         wing_kg: 2.0 * half,
+        factored_wing_kg: 2.0 * factored_half,
         input_wing_mass_kg: 2.0 * input_half,
     }
 }

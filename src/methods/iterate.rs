@@ -1,0 +1,104 @@
+//! The loads ↔ mass iteration (`--iterate`): the wing structure mass in the loads is replaced by
+//! the sized box (with its non-optimum factors) plus the declared non-structural mass, all
+//! cases are recomputed and the box resized, until the wing mass changes by less than a
+//! tolerance (the FERMAT loop of the background documents).
+
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::methods::standard::{self, StandardResult};
+use crate::model::{Aircraft, LoadCase};
+
+/// Settings of the iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct IterationSettings {
+    /// Converged when |m_sized − m_used|/m_sized is below this (default 1e-4).
+    pub tolerance: f64,
+    /// At most this many sizings (default 30).
+    pub max_iterations: usize,
+}
+
+impl Default for IterationSettings {
+    fn default() -> Self {
+        IterationSettings { tolerance: 1e-4, max_iterations: 30 }
+    }
+}
+
+/// One sizing of the iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct IterationStep {
+    /// 1-based.
+    pub iteration: usize,
+    /// Wing structure mass (both wings) the loads were computed with [kg].
+    pub wing_mass_used_kg: f64,
+    /// Wing structure mass (both wings) the sizing produced: factored box + non-structural [kg].
+    pub wing_mass_sized_kg: f64,
+    /// (sized − used)/sized.
+    pub relative_change: f64,
+}
+
+/// The result: the aircraft with its converged masses, the last sizing and the history.
+#[derive(Debug, Clone)]
+pub struct Iterated {
+    /// The aircraft whose Stations `mass` is the last mass used in the loads.
+    pub aircraft: Aircraft,
+    /// The sizing of the last iteration.
+    pub result: StandardResult,
+    /// Every iteration.
+    pub history: Vec<IterationStep>,
+    /// Whether the tolerance was met.
+    pub converged: bool,
+}
+
+/// The running structure mass the sizing `r` implies at each station [kg/m]: the factored box
+/// plus the declared non-structural mass.
+pub fn sized_running_mass(ac: &Aircraft, r: &StandardResult) -> Vec<f64> {
+    r.sizing
+        .mass
+        .per_span
+        .iter()
+        .zip(&ac.stations)
+        .map(|(m, st)| m.factored(&ac.mass_factors) + st.nonstructural_kg_per_m)
+        .collect()
+}
+
+/// Both wings' mass of a running mass law [kg] (trapezoid, as the mass roll-up).
+fn wing_mass_kg(ac: &Aircraft, m: &[f64]) -> f64 {
+    let y: Vec<f64> = ac.stations.iter().map(|s| s.y_m).collect();
+    2.0 * crate::sizing::mass::integrate_trapezoid(&y, |i| m[i])
+}
+
+/// Iterate sizing and loads on `ac` for `cases` until the wing mass settles.
+pub fn iterate(ac: &Aircraft, cases: &[LoadCase], settings: IterationSettings) -> Result<Iterated> {
+    let mut current = ac.clone();
+    let mut history = Vec::new();
+    let mut converged = false;
+    let mut result = standard::run(&current, cases.to_vec())?;
+    for k in 1..=settings.max_iterations.max(1) {
+        let used: Vec<f64> = current.stations.iter().map(|s| s.mass_kg_per_m).collect();
+        let sized = sized_running_mass(&current, &result);
+        let (m_used, m_sized) = (wing_mass_kg(&current, &used), wing_mass_kg(&current, &sized));
+        let change = if m_sized > 0.0 { (m_sized - m_used) / m_sized } else { 0.0 };
+        history.push(IterationStep { iteration: k, wing_mass_used_kg: m_used, wing_mass_sized_kg: m_sized, relative_change: change });
+        if change.abs() < settings.tolerance {
+            converged = true;
+            break;
+        }
+        if k == settings.max_iterations.max(1) {
+            break;
+        }
+        for (st, m) in current.stations.iter_mut().zip(&sized) {
+            st.mass_kg_per_m = *m;
+        }
+        result = standard::run(&current, cases.to_vec())?;
+    }
+    if !converged {
+        result.warnings.push(format!(
+            "mass iteration did not converge in {} iterations (last change {:.2e}, tolerance {:.1e})",
+            history.len(),
+            history.last().map_or(0.0, |h| h.relative_change),
+            settings.tolerance
+        ));
+    }
+    Ok(Iterated { aircraft: current, result, history, converged })
+}

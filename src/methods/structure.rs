@@ -1,0 +1,161 @@
+//! Structure beyond thickness: the stiffness of the sized (and as-designed) box, the beam
+//! model of each mass case, static deflection and twist of the named cases (1 g at MTOW and
+//! the critical up-bending case, both at limit load), and the first bending and torsion
+//! frequencies of each mass case.
+
+use serde::Serialize;
+
+use crate::beam::from_aircraft::{axis_positions_m, beam_model, nodal_loads_from_diagrams, station_stiffness};
+use crate::beam::{modal_analysis, solve_static, BeamModel, MassFormulation, StaticSolution};
+use crate::error::{Error, Result};
+use crate::loads;
+use crate::methods::standard::StandardResult;
+use crate::model::{Aircraft, CaseKind, LoadCase};
+use crate::sizing::mass::StationThickness;
+use crate::sizing::stiffness::SectionStiffness;
+
+/// Deflection and twist of one case at limit load.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StaticCase {
+    /// What the case is (`1 g, MTOW` or `critical up-bending`).
+    pub label: String,
+    /// Load-case id.
+    pub case: String,
+    /// Mass case of the beam.
+    pub mass_case: String,
+    /// The solution along the axis.
+    pub solution: StaticSolution,
+}
+
+/// The first natural frequencies of one mass case.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Frequencies {
+    /// Mass case.
+    pub mass_case: String,
+    /// First bending frequency [Hz].
+    pub bending_hz: Option<f64>,
+    /// First torsion frequency [Hz].
+    pub torsion_hz: Option<f64>,
+    /// Half-wing mass of the beam (structure, fuel, point masses) [kg].
+    pub beam_mass_kg: f64,
+}
+
+/// Everything of the structure stage.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StructureResult {
+    /// Distance along the reference axis of each station [m].
+    pub axis_m: Vec<f64>,
+    /// Section stiffness of the sized box per station.
+    pub stiffness: Vec<SectionStiffness>,
+    /// Section stiffness of the as-designed box (every station gives every thickness).
+    pub design_stiffness: Option<Vec<SectionStiffness>>,
+    /// Static cases at limit load.
+    pub statics: Vec<StaticCase>,
+    /// First frequencies per mass case.
+    pub frequencies: Vec<Frequencies>,
+    /// The beam of each mass case (for exports).
+    pub beams: Vec<(String, BeamModel)>,
+    /// Warnings (large deflection, …).
+    pub warnings: Vec<String>,
+}
+
+fn model_error(what: &str, e: impl std::fmt::Display) -> Error {
+    Error::Model(format!("{what}: {e}"))
+}
+
+/// The sized thicknesses per station.
+pub fn sized_thickness(r: &StandardResult) -> Vec<StationThickness> {
+    let s = &r.sizing.sized;
+    (0..s.skin_upper.len())
+        .map(|i| StationThickness {
+            skin_upper_m: s.skin_upper[i].thickness_m,
+            skin_lower_m: s.skin_lower[i].thickness_m,
+            web_front_m: s.web_front[i].thickness_m,
+            web_rear_m: s.web_rear[i].thickness_m,
+            rib_m: s.rib[i].thickness_m,
+        })
+        .collect()
+}
+
+/// The as-designed thicknesses, when every station gives all five.
+pub fn design_thickness(ac: &Aircraft) -> Option<Vec<StationThickness>> {
+    ac.stations
+        .iter()
+        .map(|st| {
+            let d = &st.design;
+            Some(StationThickness {
+                skin_upper_m: d.t_skin_upper_m?,
+                skin_lower_m: d.t_skin_lower_m?,
+                web_front_m: d.t_web_front_m?,
+                web_rear_m: d.t_web_rear_m?,
+                rib_m: d.t_rib_m?,
+            })
+        })
+        .collect()
+}
+
+/// Run the structure stage on a `standard` result.
+pub fn analyse(ac: &Aircraft, r: &StandardResult) -> Result<StructureResult> {
+    let sections = &r.sizing.sections;
+    let axis_m = axis_positions_m(ac, sections);
+    let stiffness = station_stiffness(ac, sections, &sized_thickness(r)).map_err(|e| model_error("section stiffness", e))?;
+    let design_stiffness = match design_thickness(ac) {
+        Some(t) => Some(station_stiffness(ac, sections, &t).map_err(|e| model_error("as-designed section stiffness", e))?),
+        None => None,
+    };
+    let mut warnings = Vec::new();
+    let beams: Vec<(String, BeamModel)> = ac
+        .mass_cases
+        .iter()
+        .map(|mc| beam_model(ac, sections, &stiffness, mc).map(|b| (mc.name.clone(), b)))
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|e| model_error("beam model", e))?;
+
+    let mut frequencies = Vec::new();
+    for (name, beam) in &beams {
+        // a beam without mass (no Stations mass, no fuel) has no finite frequency: say so
+        let (bending_hz, torsion_hz) = match modal_analysis(beam, MassFormulation::Consistent) {
+            Ok(modes) => (modes.first_bending().map(|m| m.frequency_hz), modes.first_torsion().map(|m| m.frequency_hz)),
+            Err(e) => {
+                warnings.push(format!("natural frequencies of mass case {name}: {e}"));
+                (None, None)
+            }
+        };
+        frequencies.push(Frequencies { mass_case: name.clone(), bending_hz, torsion_hz, beam_mass_kg: beam.total_mass_kg() });
+    }
+
+    // static cases at limit load: 1 g at MTOW (the heaviest mass case) and the case of the
+    // largest root up-bending moment
+    let mut statics = Vec::new();
+    let heaviest = ac
+        .mass_cases
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.mass_kg.total_cmp(&b.1.mass_kg))
+        .map(|(i, _)| i)
+        .unwrap_or(0);
+    let one_g = LoadCase {
+        id: format!("1g-{}", ac.mass_cases[heaviest].name),
+        mass_case: heaviest,
+        n_limit: 1.0,
+        v_eas_mps: ac.speeds.vc_mps.unwrap_or(0.0),
+        altitude_m: 0.0,
+        kind: CaseKind::Explicit,
+    };
+    let one_g_loads = loads::compute(ac, std::slice::from_ref(&one_g));
+    let critical = r.loads.envelope.m.max_case.first().copied().unwrap_or(0);
+    let wanted = [
+        ("1 g, MTOW".to_string(), one_g.id.clone(), heaviest, &one_g_loads.cases[0]),
+        ("critical up-bending".to_string(), r.cases[critical].id.clone(), r.cases[critical].mass_case, &r.loads.cases[critical]),
+    ];
+    for (label, case, mass_case, l) in wanted {
+        let limit = |v: &[f64]| v.iter().map(|x| x / ac.safety_factor).collect::<Vec<f64>>();
+        let nodal = nodal_loads_from_diagrams(&axis_m, &limit(&l.m_nm), &limit(&l.t_nm));
+        let solution = solve_static(&beams[mass_case].1, &nodal).map_err(|e| model_error("static deflection", e))?;
+        for w in &solution.warnings {
+            warnings.push(format!("{label} ({case}): {w}"));
+        }
+        statics.push(StaticCase { label, case, mass_case: ac.mass_cases[mass_case].name.clone(), solution });
+    }
+    Ok(StructureResult { axis_m, stiffness, design_stiffness, statics, frequencies, beams, warnings })
+}
