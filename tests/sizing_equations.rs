@@ -43,7 +43,7 @@ fn shear_splits_in_proportion_to_depth_squared() {
 fn check_component(r: &wingbox::sizing::ComponentResult) -> Result<(), TestCaseError> {
     for c in &r.checks {
         if let Some(ms) = c.margin {
-            prop_assert!(ms >= -1e-9, "{:?} margin {ms} < 0", c.criterion);
+            prop_assert!(ms >= 0.0, "{:?} margin {ms} < 0", c.criterion);
         }
     }
     if r.governing != Criterion::MinimumGauge {

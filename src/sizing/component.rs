@@ -6,6 +6,9 @@ use serde::Serialize;
 use crate::sizing::criteria::{Check, Criterion};
 use crate::sizing::gauges::round_up_to_gauge;
 
+/// Relative allowance added to a required thickness that no standard gauge rounds (1e-12).
+pub const EXACT_THICKNESS_MARGIN: f64 = 1e-12;
+
 /// One component (cover, web or rib) at one station.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ComponentResult {
@@ -39,9 +42,13 @@ impl ComponentResult {
             }
         }
         let required_m = checks[gov].required_m;
+        // without a standard gauge the thickness is the requirement plus 1e-12 relative, so
+        // that rounding in the margin formulas can never show a (spurious) negative margin
+        let exact = required_m * (1.0 + EXACT_THICKNESS_MARGIN);
         let (thickness_m, gauge_exceeded) = match round_up_to_gauge(required_m, gauges_m) {
-            Some(t) => (t, false),
-            None => (required_m, true),
+            Some(t) if !gauges_m.is_empty() => (t, false),
+            Some(_) => (exact, false),
+            None => (exact, true),
         };
         for c in checks.iter_mut() {
             c.margin = margin_at(c.criterion, thickness_m);
