@@ -43,7 +43,9 @@ pub struct GustLine {
 ///
 /// Serialized with the JSON keys of DESIGN §7 `vn` (`mass_case`, `altitude`, `mass`, `n_pos`,
 /// `n_neg`, `vs1`, `va`, `vb`, `vc`, `vd`, `rho`, `mu`, `kg`, `ude_vb`, `ude_vc`, `ude_vd`,
-/// `dn_vb`, `dn_vc`, `dn_vd`, `warnings`) and a few more (`corners`, …).
+/// `dn_vb`, `dn_vc`, `dn_vd`, `warnings`) and a few more (`corners`, …); with the tuned
+/// discrete gust, `tuned_vc` and `tuned_vd` (`{speed, v, uref, fg, h_tuned, uds, dn, …}`,
+/// `null` for `gust_method = pratt`) beside the Pratt `dn_vc`, `dn_vd`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct VnDiagram {
     /// Mass-case name.
@@ -134,6 +136,10 @@ pub struct VnDiagram {
     pub dn_vc: f64,
     /// Gust Δn at VD [-].
     pub dn_vd: f64,
+    /// 14 CFR 25.341(a) tuned discrete gust at VC (`gust_method` tuned-discrete or both).
+    pub tuned_vc: Option<super::tuned_gust::TunedGust>,
+    /// 14 CFR 25.341(a) tuned discrete gust at VD.
+    pub tuned_vd: Option<super::tuned_gust::TunedGust>,
     /// Corners A, C, D, E, F, H.
     pub corners: Vec<Corner>,
     /// Failed checks and choices made for this diagram.
@@ -278,6 +284,8 @@ impl VnDiagram {
             dn_vb,
             dn_vc: dn(ude_vc, vc),
             dn_vd: dn(ude_vd, vd),
+            tuned_vc: None,
+            tuned_vd: None,
             corners: Vec::new(),
             warnings,
         };

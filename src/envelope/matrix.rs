@@ -13,9 +13,16 @@
 //! | `GUST+VB`, `GUST-VB` | only when VB is given | 1 ± Δn at VB | `GustPositive`/`GustNegative` |
 //! | `GUST+VC`, `GUST-VC` | | 1 ± Δn at VC | |
 //! | `GUST+VD`, `GUST-VD` | | 1 ± Δn at VD | |
+//! | `GUST-TUNED+VC`, `GUST-TUNED-VC` | `gust_method` tuned-discrete or both | 1 ± Δn_tuned at VC (25.341(a)) | `TunedGustPositive`/`TunedGustNegative` |
+//! | `GUST-TUNED+VD`, `GUST-TUNED-VD` | | 1 ± Δn_tuned at VD | |
+//!
+//! The Pratt `GUST±` rows are generated for `gust_method` pratt or both (so `pratt` gives the
+//! matrix of before the tuned gust existed), and for tuned-discrete when a tuned gust could not
+//! be computed. The tuned gradient H is not part of the id — it
+//! moves with every input — but is in the diagram (`tuned_vc.h_tuned`) and the `gust` verb.
 //!
 //! Ids are `<tag>-<mass case>-<altitude rounded to whole metres>m`, e.g. `PHAA-MTOW-0m`,
-//! `PLAA-MZFW-6000m`, `GUST+VC-MTOW-0m`.
+//! `PLAA-MZFW-6000m`, `GUST+VC-MTOW-0m`, `GUST-TUNED+VC-MTOW-0m`.
 //!
 //! `NLAA-VD` is kept even at n = 0: with no lift and no inertia it carries only the section
 //! pitching moment at the highest dynamic pressure, which can be the most nose-down torsion
@@ -68,13 +75,21 @@ pub fn generated_cases(ac: &Aircraft, diagrams: &[VnDiagram]) -> Vec<LoadCase> {
         push("NHAA", d.v_nhaa_eas_mps, d.n_nhaa, CaseKind::Nhaa);
         push("NLAA", d.vc_eas_mps, d.n_min_at(d.vc_eas_mps), CaseKind::Nlaa);
         push("NLAA-VD", d.vd_eas_mps, d.n_min_at(d.vd_eas_mps), CaseKind::Nlaa);
-        for g in d.gust_lines() {
-            if g.speed == super::gust::GustSpeed::Vb && !d.vb_given {
-                continue;
+        // Pratt cases also stand in when a tuned gust could not be computed (a warning says so).
+        if ac.gust_method.pratt() || d.tuned_vc.is_none() || d.tuned_vd.is_none() {
+            for g in d.gust_lines() {
+                if g.speed == super::gust::GustSpeed::Vb && !d.vb_given {
+                    continue;
+                }
+                let s = g.speed.name();
+                push(&format!("GUST+{s}"), g.v_eas_mps, 1.0 + g.delta_n, CaseKind::GustPositive);
+                push(&format!("GUST-{s}"), g.v_eas_mps, 1.0 - g.delta_n, CaseKind::GustNegative);
             }
-            let s = g.speed.name();
-            push(&format!("GUST+{s}"), g.v_eas_mps, 1.0 + g.delta_n, CaseKind::GustPositive);
-            push(&format!("GUST-{s}"), g.v_eas_mps, 1.0 - g.delta_n, CaseKind::GustNegative);
+        }
+        for t in [&d.tuned_vc, &d.tuned_vd].into_iter().flatten() {
+            let s = t.speed.name();
+            push(&format!("GUST-TUNED+{s}"), t.v_eas_mps, 1.0 + t.delta_n, CaseKind::TunedGustPositive);
+            push(&format!("GUST-TUNED-{s}"), t.v_eas_mps, 1.0 - t.delta_n, CaseKind::TunedGustNegative);
         }
     }
     cases

@@ -11,6 +11,7 @@
 //! | `speeds.rs` | VS1, VA, VB, VC, VD, minimums and checks, Mach limits (25.335, 23.335) |
 //! | `gust.rs` | Ude and Uref versus altitude, μ, Kg, Δn (Pratt; 25.341) |
 //! | `diagram.rs` | [`VnDiagram`]: one mass case at one altitude, corners and outlines |
+//! | `tuned_gust.rs` | 25.341(a) tuned discrete gust: Uds, Fg, unsteady plunge response, H search |
 //! | `matrix.rs` | [`generated_cases`]: case ids and order |
 //! | `us_units.rs` | lb, ft, kt, psf of the regulation texts |
 //!
@@ -30,6 +31,7 @@ pub mod gust;
 pub mod load_factors;
 mod matrix;
 pub mod speeds;
+pub mod tuned_gust;
 pub mod us_units;
 
 pub use diagram::{Corner, GustLine, VnDiagram};
@@ -111,6 +113,11 @@ pub fn build(ac: &Aircraft) -> Result<Envelope, EnvelopeError> {
         for isa in &altitudes {
             diagrams.push(VnDiagram::new(ac, &shared, mass_case_index, isa));
         }
+    }
+    if ac.gust_method.tuned() {
+        let accepted: Vec<f64> = altitudes.iter().map(|a| a.altitude_m).collect();
+        let setup = tuned_gust::DiscreteGustSetup::for_aircraft(ac, &accepted, &mut warnings);
+        tuned_gust::attach(ac, &setup, &mut diagrams);
     }
     for d in &diagrams {
         for w in &d.warnings {

@@ -13,7 +13,7 @@ use crate::model::planform::naca4_thickness_shape;
 use crate::model::{
     builtin_material, builtin_materials, default_cl_alpha_per_rad, material::material_key, Aircraft,
     BoxLayout, BucklingCoefficients, CasesMode, ComponentGauges, ComponentMaterials, DesignThickness,
-    FuelTank, LiftScaling, LoadCaseSpec, MassCase, Material, MethodKind, PointMass, Regulation,
+    FuelTank, GustMethod, LiftScaling, LoadCaseSpec, MassCase, Material, MethodKind, PointMass, Regulation,
     SpeedInputs, StandardGauges, Station, Stiffening,
 };
 
@@ -214,6 +214,10 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str) -> Result<Aircraft, InputEr
         None => CasesMode::Generated,
         Some(s) => CasesMode::parse(&s).ok_or_else(|| option("cases", "generated, explicit or both"))?,
     };
+    let gust_method = match p.text("gust_method") {
+        None => GustMethod::default_for(regulation),
+        Some(s) => GustMethod::parse(&s).ok_or_else(|| option("gust_method", "pratt, tuned-discrete or both"))?,
+    };
     let layout = BoxLayout { front_spar_frac: front, rear_spar_frac: rear, reference_axis_frac };
 
     let stations_table = sheets.required_table("Stations")?;
@@ -307,6 +311,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str) -> Result<Aircraft, InputEr
         lift_scaling,
         method,
         cases_mode,
+        gust_method,
         stations,
         tanks,
         point_masses,

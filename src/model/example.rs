@@ -3,7 +3,8 @@
 use super::*;
 
 /// A rectangular, unswept, untapered wing with uniform section lift, no fuel, no point masses,
-/// aluminium 2024-T3 throughout, one mass case `MTOW` and no explicit load cases.
+/// aluminium 2024-T3 throughout, one mass case `MTOW`, no explicit load cases and Pratt gusts
+/// only (`gust_method = pratt`, so fixtures built from it keep the Pratt-only matrix).
 ///
 /// `n_stations` ≥ 2 stations are spaced evenly from y = 0 to the tip. Chord 2 m, span 20 m
 /// (semi-span 10 m), S = 40 m², MTOW 5 000 kg, depth 0.24 m at both spars, stringers 0.15 m /
@@ -67,6 +68,7 @@ pub fn rectangular_wing(n_stations: usize) -> Aircraft {
         lift_scaling: LiftScaling::Trim,
         method: MethodKind::Standard,
         cases_mode: CasesMode::Generated,
+        gust_method: GustMethod::Pratt,
         stations,
         tanks: vec![],
         point_masses: vec![],

@@ -130,6 +130,50 @@ impl CasesMode {
     }
 }
 
+/// Which gust load factors join the load-case matrix (Aircraft `gust_method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum GustMethod {
+    /// Pratt gust lines 1 ± Kg·Δn_sharp at VB/VC/VD (pre-Amdt 25-86 25.341, Part 23).
+    Pratt,
+    /// 14 CFR 25.341(a) 1-cos discrete gust, tuned over H, rigid plunge with unsteady lift.
+    TunedDiscrete,
+    /// Both sets of cases.
+    Both,
+}
+
+impl GustMethod {
+    /// Parse a `gust_method` value.
+    pub fn parse(s: &str) -> Option<GustMethod> {
+        match s.trim().to_ascii_lowercase().replace(['_', ' '], "-").as_str() {
+            "pratt" => Some(GustMethod::Pratt),
+            "tuned-discrete" | "tuned" | "discrete" => Some(GustMethod::TunedDiscrete),
+            "both" => Some(GustMethod::Both),
+            _ => None,
+        }
+    }
+    /// The name used in inputs and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            GustMethod::Pratt => "pratt",
+            GustMethod::TunedDiscrete => "tuned-discrete",
+            GustMethod::Both => "both",
+        }
+    }
+    /// The default for `regulation`: `pratt` until the tuned discrete gust is validated.
+    pub fn default_for(_regulation: Regulation) -> GustMethod {
+        GustMethod::Pratt
+    }
+    /// Whether the Pratt gust cases are generated.
+    pub fn pratt(self) -> bool {
+        matches!(self, GustMethod::Pratt | GustMethod::Both)
+    }
+    /// Whether the tuned discrete-gust cases are generated.
+    pub fn tuned(self) -> bool {
+        matches!(self, GustMethod::TunedDiscrete | GustMethod::Both)
+    }
+}
+
 /// Design speeds as given (EAS, m/s); what is not given is derived by the envelope stage.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct SpeedInputs {
@@ -278,6 +322,8 @@ pub struct Aircraft {
     pub method: MethodKind,
     /// Generated and/or explicit cases.
     pub cases_mode: CasesMode,
+    /// Which gust cases join the generated matrix.
+    pub gust_method: GustMethod,
     /// Stations, root first, strictly increasing y.
     pub stations: Vec<Station>,
     /// Wing tanks.
@@ -342,5 +388,8 @@ mod tests {
         }
         assert_eq!(MethodKind::parse("baruna-thesis"), Some(MethodKind::BarunaThesis));
         assert_eq!(CasesMode::parse("Both"), Some(CasesMode::Both));
+        for g in [GustMethod::Pratt, GustMethod::TunedDiscrete, GustMethod::Both] {
+            assert_eq!(GustMethod::parse(g.name()), Some(g));
+        }
     }
 }

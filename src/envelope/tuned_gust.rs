@@ -1,0 +1,223 @@
+//! The tuned discrete gust of 14 CFR 25.341(a) for the flight envelope: for each V-n diagram
+//! (mass case × altitude) and each of VC and VD, the 1-cos gust gradient H in 30 … 350 ft that
+//! gives the largest load-factor increment of the rigid airplane in plunge, and that increment.
+//!
+//! | file | concept |
+//! |---|---|
+//! | `definition.rs` | 25.341(a): H range, Uref, Fg, Uds, the 1-cos shape ([`GustCode`]) |
+//! | `unsteady.rs` | Wagner/Küssner plunge response κ(s), RK4 ([`unsteady::plunge_response`]) |
+//! | `encounter.rs` | one mass, altitude and speed: Δn(H), Δn(t), the tuning search ([`GustEncounter`]) |
+//! | this file | aircraft-level inputs and their fallbacks, the [`TunedGust`] of a diagram |
+//!
+//! **Fallbacks** when inputs of the alleviation factor Fg (25.341(a)(6)) are missing, each
+//! with a warning, all conservative (they can only raise Fg):
+//!
+//! * no `mlw`: MLW = MTOW, R1 = 1 (Fgm = sqrt(R2 tan(π R1/4)) grows with R1);
+//! * no `mzfw`: MZFW = MTOW, R2 = 1;
+//! * no `zmo`: Zmo = the highest altitude of the load-case matrix (0 m at least). A lower Zmo
+//!   raises Fgz = 1 − Zmo/250 000 ft and makes Fg reach 1 sooner, so this Fg is the largest
+//!   for any real Zmo at or above the altitudes analysed; Fg = 1 at the highest altitude.
+//!
+//! Outside part25 the same 25.341(a) gust (Part 25 Uref and Fg) is applied when
+//! `gust_method` asks for it, with a warning.
+//!
+//! ```
+//! let mut ac = wingbox::model::example::rectangular_wing(3);
+//! ac.gust_method = wingbox::model::GustMethod::Both;
+//! let env = wingbox::envelope::build(&ac).unwrap();
+//! let t = env.diagrams[0].tuned_vc.as_ref().unwrap();
+//! assert!(t.h_tuned_m >= 9.144 && t.h_tuned_m <= 106.68);
+//! assert!(env.cases.iter().any(|c| c.id == "GUST-TUNED+VC-MTOW-0m"));
+//! ```
+
+pub mod definition;
+pub mod encounter;
+pub mod unsteady;
+
+pub use definition::{GustCode, ProfileAlleviation};
+pub use encounter::{GustEncounter, GustPoint, TunedResponse};
+
+use super::diagram::VnDiagram;
+use super::gust::GustSpeed;
+use crate::atmosphere::{AtmosphereError, IsaState};
+use crate::envelope::us_units::ft_from_m;
+use crate::model::{Aircraft, Regulation};
+use serde::Serialize;
+use unsteady::{LiftGrowth, StepControl, UnsteadyError};
+
+/// The tuned discrete gust of one diagram at one speed (JSON `vn[].tuned_vc`, `tuned_vd`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TunedGust {
+    /// VC or VD.
+    pub speed: GustSpeed,
+    /// The speed [m/s EAS].
+    #[serde(rename = "v")]
+    pub v_eas_mps: f64,
+    /// Reference gust velocity Uref at this speed and altitude (half at VD) [m/s EAS].
+    #[serde(rename = "uref")]
+    pub uref_eas_mps: f64,
+    /// Flight profile alleviation factor Fg at this altitude [-].
+    pub fg: f64,
+    /// Tuned gust gradient H [m].
+    #[serde(rename = "h_tuned")]
+    pub h_tuned_m: f64,
+    /// Design gust velocity Uds of the tuned gradient [m/s EAS].
+    #[serde(rename = "uds")]
+    pub uds_eas_mps: f64,
+    /// Load-factor increment max |Δn(t)| of the tuned gust [-]; the cases are 1 ± dn.
+    #[serde(rename = "dn")]
+    pub delta_n: f64,
+    /// Quasi-steady sharp-edged increment ρ0 Uds V a/(2 W/S) of the tuned Uds [-].
+    pub dn_sharp: f64,
+    /// Time of the extreme after gust entry [s].
+    #[serde(rename = "t_peak")]
+    pub t_peak_s: f64,
+    /// Whether the extreme is the rebound after the gust (opposite sign) rather than the peak.
+    pub rebound: bool,
+}
+
+/// Why a tuned gust could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TunedGustError {
+    /// The diagram's altitude is outside the atmosphere.
+    #[error(transparent)]
+    Atmosphere(#[from] AtmosphereError),
+    /// The response could not be integrated.
+    #[error(transparent)]
+    Unsteady(#[from] UnsteadyError),
+}
+
+/// What every diagram of one aircraft shares for the tuned gust.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DiscreteGustSetup {
+    /// Which text of 25.341(a) (wingbox: [`GustCode::Far25`]).
+    pub code: GustCode,
+    /// Fg and its inputs (after fallbacks).
+    pub alleviation: ProfileAlleviation,
+    /// Lift growth (wingbox: unsteady).
+    pub lift_growth: LiftGrowth,
+    /// Time-step control.
+    pub control: StepControl,
+}
+
+impl DiscreteGustSetup {
+    /// The setup of `ac` whose matrix has the altitudes `altitudes_m`, with the fallbacks of
+    /// the module doc; every choice made is pushed to `warnings`.
+    pub fn for_aircraft(ac: &Aircraft, altitudes_m: &[f64], warnings: &mut Vec<String>) -> DiscreteGustSetup {
+        let code = GustCode::Far25;
+        if ac.regulation != Regulation::Part25 {
+            warnings.push(format!(
+                "gust_method {}: the 14 CFR 25.341(a) discrete gust (Part 25 Uref and Fg) is applied to a {} aircraft",
+                ac.gust_method.name(),
+                ac.regulation.name()
+            ));
+        }
+        let mut ratio = |name: &str, given: Option<f64>, symbol: &str| -> f64 {
+            match given {
+                None => {
+                    warnings.push(format!(
+                        "{name} not given: {} = MTOW used for the 25.341(a)(6) alleviation factor ({symbol} = 1, the largest Fg: conservative)",
+                        name.to_ascii_uppercase()
+                    ));
+                    1.0
+                }
+                Some(m) if m > ac.mtow_kg => {
+                    warnings.push(format!("{name} = {m} kg exceeds mtow = {} kg: {symbol} = 1 used", ac.mtow_kg));
+                    1.0
+                }
+                Some(m) => m / ac.mtow_kg,
+            }
+        };
+        let r1 = ratio("mlw", ac.mlw_kg, "R1");
+        let r2 = ratio("mzfw", ac.mzfw_kg, "R2");
+        let highest = altitudes_m.iter().copied().fold(0.0, f64::max);
+        let zmo_m = match ac.zmo_m {
+            Some(z) if z.is_finite() && z > 0.0 => {
+                if highest > z {
+                    warnings.push(format!(
+                        "altitudes above zmo = {z:.0} m are analysed with Fg = 1 (25.341(a)(6) defines Fg up to Zmo)"
+                    ));
+                }
+                z
+            }
+            other => {
+                let why = match other {
+                    None => "zmo not given".to_string(),
+                    Some(z) => format!("zmo = {z} is not a positive altitude"),
+                };
+                warnings.push(format!(
+                    "{why}: Zmo = {highest:.0} m ({:.0} ft), the highest altitude of the load-case matrix, used for the \
+                     25.341(a)(6) alleviation factor (Fg = 1 there; conservative for any Zmo at or above it)",
+                    ft_from_m(highest)
+                ));
+                highest
+            }
+        };
+        DiscreteGustSetup {
+            code,
+            alleviation: ProfileAlleviation::new(code, r1, r2, zmo_m),
+            lift_growth: LiftGrowth::Unsteady,
+            control: StepControl::default(),
+        }
+    }
+
+    /// The encounter of diagram `d`'s airplane with the gusts at `speed` (VC or VD).
+    pub fn encounter(&self, ac: &Aircraft, d: &VnDiagram, speed: GustSpeed) -> Result<GustEncounter, TunedGustError> {
+        let v_eas_mps = match speed {
+            GustSpeed::Vd => d.vd_eas_mps,
+            GustSpeed::Vb => d.vb_eas_mps.unwrap_or(d.vc_eas_mps),
+            GustSpeed::Vc => d.vc_eas_mps,
+        };
+        Ok(GustEncounter {
+            code: self.code,
+            mass_kg: d.mass_kg,
+            s_ref_m2: ac.s_ref_m2,
+            mac_m: ac.mac_m,
+            cl_alpha_per_rad: ac.cl_alpha_per_rad,
+            isa: IsaState::at(d.altitude_m)?,
+            v_eas_mps,
+            uref_eas_mps: self.code.uref_eas_mps(speed, d.altitude_m),
+            fg: self.alleviation.fg_at(d.altitude_m),
+            lift_growth: self.lift_growth,
+            control: self.control,
+        })
+    }
+
+    /// The tuned gust of diagram `d` at `speed`, and the search behind it.
+    pub fn tune(&self, ac: &Aircraft, d: &VnDiagram, speed: GustSpeed) -> Result<(TunedGust, TunedResponse), TunedGustError> {
+        let e = self.encounter(ac, d, speed)?;
+        let r = e.tune()?;
+        let t = &r.tuned;
+        let gust = TunedGust {
+            speed,
+            v_eas_mps: e.v_eas_mps,
+            uref_eas_mps: e.uref_eas_mps,
+            fg: e.fg,
+            h_tuned_m: t.h_gradient_m,
+            uds_eas_mps: t.uds_eas_mps,
+            delta_n: t.delta_n,
+            dn_sharp: t.dn_sharp,
+            t_peak_s: t.t_peak_s,
+            rebound: t.delta_n_signed < 0.0,
+        };
+        Ok((gust, r))
+    }
+}
+
+/// Fill `tuned_vc` and `tuned_vd` of every diagram (a failure becomes a diagram warning).
+pub(super) fn attach(ac: &Aircraft, setup: &DiscreteGustSetup, diagrams: &mut [VnDiagram]) {
+    for d in diagrams.iter_mut() {
+        for speed in [GustSpeed::Vc, GustSpeed::Vd] {
+            match setup.tune(ac, d, speed) {
+                Ok((gust, _)) => match speed {
+                    GustSpeed::Vd => d.tuned_vd = Some(gust),
+                    _ => d.tuned_vc = Some(gust),
+                },
+                Err(e) => d.warnings.push(format!(
+                    "tuned discrete gust at {} not computed ({e}): the Pratt gust cases are kept",
+                    speed.name()
+                )),
+            }
+        }
+    }
+}
