@@ -179,6 +179,7 @@ impl DiscreteGustSetup {
             uref_eas_mps: self.code.uref_eas_mps(speed, d.altitude_m),
             fg: self.alleviation.fg_at(d.altitude_m),
             lift_growth: self.lift_growth,
+            free_to_plunge: true,
             control: self.control,
         })
     }

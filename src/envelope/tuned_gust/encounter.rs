@@ -54,6 +54,9 @@ pub struct GustEncounter {
     pub fg: f64,
     /// Lift growth.
     pub lift_growth: LiftGrowth,
+    /// Whether the airplane is free to plunge (false: held, μ = ∞; with quasi-steady lift
+    /// this is the sharp-edged-gust formula's limit).
+    pub free_to_plunge: bool,
     /// Time-step control.
     pub control: StepControl,
 }
@@ -124,24 +127,36 @@ impl GustEncounter {
         lift_n / (self.mass_kg * G0_MPS2)
     }
 
-    /// The peak gust angle Uds,TAS/V_TAS of gradient `h_gradient_m` [rad].
-    fn gust_angle_rad(&self, h_gradient_m: f64) -> f64 {
-        self.isa.tas_from_eas(self.uds_eas_mps(h_gradient_m)) / self.isa.tas_from_eas(self.v_eas_mps)
+    /// The gust angle U_TAS/V_TAS of a gust velocity `u_eas_mps` [rad] (= U_EAS/V_EAS).
+    fn gust_angle_rad(&self, u_eas_mps: f64) -> f64 {
+        self.isa.tas_from_eas(u_eas_mps) / self.isa.tas_from_eas(self.v_eas_mps)
     }
 
     /// Response to the 1-cos gust of gradient `h_gradient_m` [m]; `record` keeps Δn(t).
     pub fn response(&self, h_gradient_m: f64, record: bool) -> Result<GustPoint, UnsteadyError> {
-        let semichord = self.semichord_m();
-        let model = PlungeModel { mass_ratio: self.mass_ratio(), lift_growth: self.lift_growth };
-        let profile = GustProfile::OneMinusCosine { h_gradient_semichords: h_gradient_m / semichord };
-        let r = plunge_response(&model, &profile, &self.control, record)?;
-        let angle = self.gust_angle_rad(h_gradient_m);
-        let seconds_per_semichord = semichord / self.isa.tas_from_eas(self.v_eas_mps);
+        let profile = GustProfile::OneMinusCosine { h_gradient_semichords: h_gradient_m / self.semichord_m() };
+        self.run(&profile, h_gradient_m, self.uds_eas_mps(h_gradient_m), record)
+    }
+
+    /// Response to a sharp-edged (step) gust of velocity `u_eas_mps` [m/s EAS], followed for
+    /// `distance_m` [m] of flight; `h_gradient_m` of the result is 0.
+    pub fn sharp_edged_response(&self, u_eas_mps: f64, distance_m: f64, record: bool) -> Result<GustPoint, UnsteadyError> {
+        let profile = GustProfile::SharpEdged { duration_semichords: distance_m / self.semichord_m() };
+        self.run(&profile, 0.0, u_eas_mps, record)
+    }
+
+    /// Integrate `profile` of peak velocity `u_eas_mps` and scale κ(s) to Δn(t).
+    fn run(&self, profile: &GustProfile, h_gradient_m: f64, u_eas_mps: f64, record: bool) -> Result<GustPoint, UnsteadyError> {
+        let mass_ratio = if self.free_to_plunge { self.mass_ratio() } else { f64::INFINITY };
+        let model = PlungeModel { mass_ratio, lift_growth: self.lift_growth };
+        let r = plunge_response(&model, profile, &self.control, record)?;
+        let angle = self.gust_angle_rad(u_eas_mps);
+        let seconds_per_semichord = self.semichord_m() / self.isa.tas_from_eas(self.v_eas_mps);
         let governing = r.largest();
         let delta_n_signed = self.delta_n_of_alpha(governing.kappa * angle);
         Ok(GustPoint {
             h_gradient_m,
-            uds_eas_mps: self.uds_eas_mps(h_gradient_m),
+            uds_eas_mps: u_eas_mps,
             dn_sharp: self.delta_n_of_alpha(angle),
             delta_n: delta_n_signed.abs(),
             delta_n_signed,
