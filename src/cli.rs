@@ -75,6 +75,15 @@ pub enum Command {
         #[arg(short = 'o', long = "output")]
         output: Option<PathBuf>,
     },
+    /// Tune the 14 CFR 25.341(a) discrete gust: print Δn against the gust gradient H at VC and VD
+    /// per mass case and altitude, and write Δn(H) and Δn(t) as SVG.
+    Gust {
+        /// Aircraft workbook or CSV folder.
+        input: PathBuf,
+        /// SVG file (default outputs/<stem>-gust.svg).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+    },
     /// Write a folder of CSV sheets (Aircraft.csv, Stations.csv, …) as one input workbook.
     Convert {
         /// Folder of CSV files named after the sheets.

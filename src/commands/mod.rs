@@ -1,6 +1,7 @@
 //! One module per verb: read the input, run the stages, write the outputs, return the exit code.
 
 pub mod convert;
+pub mod gust;
 pub mod init;
 pub mod size;
 pub mod validate;
@@ -41,5 +42,6 @@ pub fn run(cli: Cli) -> Result<i32> {
         Command::Init { output } => init::run(&output),
         Command::Convert { input, output } => convert::run(&input, &output),
         Command::Vn { input, output } => vn::run(&input, output.as_deref()),
+        Command::Gust { input, output } => gust::run(&input, output.as_deref()),
     }
 }

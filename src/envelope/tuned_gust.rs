@@ -222,3 +222,42 @@ pub(super) fn attach(ac: &Aircraft, setup: &DiscreteGustSetup, diagrams: &mut [V
         }
     }
 }
+
+/// The tuned gust of one speed with the search behind it (for the `gust` verb and its plot).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TunedStudy {
+    /// The result as the diagram holds it.
+    pub gust: TunedGust,
+    /// The coarse grid, the tuned response and its Δn(t).
+    pub search: TunedResponse,
+}
+
+/// The tuned gusts of one V-n diagram at VC and VD, with their searches.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GustStudy {
+    /// The diagram (mass case, altitude, Pratt results).
+    pub diagram: VnDiagram,
+    /// Mean chord c̄ of the gust formula [m].
+    pub mac_m: f64,
+    /// At VC.
+    pub vc: TunedStudy,
+    /// At VD.
+    pub vd: TunedStudy,
+}
+
+/// The tuned-gust study of every diagram of `diagrams` (built for `ac`), whatever
+/// `ac.gust_method` says; the setup's fallback choices are pushed to `warnings`.
+pub fn study(ac: &Aircraft, diagrams: &[VnDiagram], warnings: &mut Vec<String>) -> Result<Vec<GustStudy>, TunedGustError> {
+    let altitudes: Vec<f64> = diagrams.iter().map(|d| d.altitude_m).collect();
+    let setup = DiscreteGustSetup::for_aircraft(ac, &altitudes, warnings);
+    diagrams
+        .iter()
+        .map(|d| {
+            let one = |speed| -> Result<TunedStudy, TunedGustError> {
+                let (gust, search) = setup.tune(ac, d, speed)?;
+                Ok(TunedStudy { gust, search })
+            };
+            Ok(GustStudy { diagram: d.clone(), mac_m: ac.mac_m, vc: one(GustSpeed::Vc)?, vd: one(GustSpeed::Vd)? })
+        })
+        .collect()
+}

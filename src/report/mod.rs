@@ -2,6 +2,7 @@
 
 pub mod beam_export;
 pub mod files;
+pub mod gust_svg;
 pub mod input_workbook;
 pub mod json;
 pub mod sheet;
