@@ -79,7 +79,7 @@ pub const AIRCRAFT_PARAMETERS: &[ParamSpec] = &[
     ParamSpec { name: "airfoil", kind: Text, meaning: "airfoil coordinate file for the whole wing (spar depths)" },
     ParamSpec { name: "method", kind: Text, meaning: "standard or baruna-thesis (default standard)" },
     ParamSpec { name: "cases", kind: Text, meaning: "generated, explicit or both (default generated)" },
-    ParamSpec { name: "gust_method", kind: Text, meaning: "pratt, tuned-discrete or both (default pratt)" },
+    ParamSpec { name: "gust_method", kind: Text, meaning: "pratt, tuned-discrete or both (default both for part25, pratt otherwise)" },
 ];
 
 /// One parameter value as read, with where it came from.

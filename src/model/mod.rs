@@ -160,9 +160,14 @@ impl GustMethod {
             GustMethod::Both => "both",
         }
     }
-    /// The default for `regulation`: `pratt` until the tuned discrete gust is validated.
-    pub fn default_for(_regulation: Regulation) -> GustMethod {
-        GustMethod::Pratt
+    /// The default for `regulation`: `both` for part25 (25.341(a) is its gust rule; the tuned
+    /// gust is validated in `tests/tuned_gust_*.rs`), `pratt` for the Part 23 categories and
+    /// custom, whose prescriptive rule is the Pratt formula.
+    pub fn default_for(regulation: Regulation) -> GustMethod {
+        match regulation {
+            Regulation::Part25 => GustMethod::Both,
+            _ => GustMethod::Pratt,
+        }
     }
     /// Whether the Pratt gust cases are generated.
     pub fn pratt(self) -> bool {
@@ -391,5 +396,7 @@ mod tests {
         for g in [GustMethod::Pratt, GustMethod::TunedDiscrete, GustMethod::Both] {
             assert_eq!(GustMethod::parse(g.name()), Some(g));
         }
+        assert_eq!(GustMethod::default_for(Regulation::Part25), GustMethod::Both);
+        assert_eq!(GustMethod::default_for(Regulation::Part23Normal), GustMethod::Pratt);
     }
 }
