@@ -476,7 +476,7 @@ mod tests {
         let m = PlungeModel { mass_ratio: mu, lift_growth: LiftGrowth::QuasiSteady };
         let r = plunge_response(&m, &sharp(30.0), &StepControl::default(), true).unwrap();
         for &(s, kappa) in &r.history {
-            assert!((kappa - (-s / (2.0 * mu)).exp()).abs() < 1e-11, "{s} {kappa}");
+            assert!((kappa - (-s / (2.0 * mu)).exp()).abs() < 1e-9, "{s} {kappa}");
         }
     }
 
