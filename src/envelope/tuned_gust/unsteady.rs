@@ -357,7 +357,7 @@ pub fn plunge_response(
     let forced_steps_f = (forced / control.max_step_semichords).ceil().max(control.min_steps_per_gust.max(1) as f64);
     let h = forced / forced_steps_f;
     let total_f = forced_steps_f + (tail / h).ceil();
-    if !(total_f <= MAX_STEPS as f64) {
+    if total_f.is_nan() || total_f > MAX_STEPS as f64 {
         return Err(UnsteadyError::TooManySteps { steps: total_f });
     }
     let forced_steps = forced_steps_f as usize;
@@ -383,7 +383,8 @@ pub fn plunge_response(
     if record {
         history.push((0.0, f0));
     }
-    // Running extremes: the sample and its neighbours.
+    // The largest and the smallest sample so far, each as [previous, extreme, next] (`next`
+    // filled in at the following step) for the Hermite refinement; `window` = the last three.
     let mut window = [first, first, first];
     let mut peak_window = [first, first, first];
     let mut trough_window = [first, first, first];
@@ -408,7 +409,7 @@ pub fn plunge_response(
             state_at_gust_end = x;
         }
         // Output at the new point: the input of the forced part up to and including its end.
-        let (un, dun) = input(s_next, k + 1 <= forced_steps);
+        let (un, dun) = input(s_next, k < forced_steps);
         let (_, f, df) = sys.eval(&x, un, dun);
         if record {
             history.push((s_next, f));
