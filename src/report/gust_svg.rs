@@ -175,7 +175,7 @@ fn draw_history<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, st: &GustStud
         .configure_mesh()
         .x_desc("time from gust entry t [s]")
         .y_desc("Δn [-]")
-        .y_label_formatter(&|v| format!("{:.1}", if v.abs() < 1e-9 { 0.0 } else { *v }))
+        .y_label_formatter(&|v| format!("{:.2}", if v.abs() < 1e-9 { 0.0 } else { *v }))
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(210, 210, 210))
         .label_style((FONT, 14))
