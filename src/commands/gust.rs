@@ -37,9 +37,8 @@ pub fn gust_table(studies: &[GustStudy]) -> String {
             "{:>8} {:>8} {:>6} {:>10} {:>8} {:>10} {:>8}",
             "H [m]", "H [ft]", "H/c", "Uds_VC", "dn_VC", "Uds_VD", "dn_VD"
         );
-        let grid_vd = &st.vd.search.grid;
-        for (i, p) in st.vc.search.grid.iter().enumerate() {
-            let q = &grid_vd[i.min(grid_vd.len().saturating_sub(1))];
+        // Both speeds use the same grid of gradients.
+        for (p, q) in st.vc.search.grid.iter().zip(&st.vd.search.grid) {
             let _ = writeln!(
                 s,
                 "{:>8.2} {:>8.1} {:>6.2} {:>10.3} {:>8.4} {:>10.3} {:>8.4}",

@@ -138,9 +138,9 @@ impl ProfileAlleviation {
     }
 
     /// Fg at `altitude_m`: linear from the sea-level value to 1 at Zmo, 1 at and above Zmo,
-    /// the sea-level value below sea level (25.341(a)(6)).
+    /// the sea-level value below sea level (25.341(a)(6)); 1 everywhere when Zmo ≤ 0.
     pub fn fg_at(&self, altitude_m: f64) -> f64 {
-        if altitude_m >= self.zmo_m {
+        if altitude_m >= self.zmo_m || self.zmo_m <= 0.0 {
             return 1.0;
         }
         let f = (altitude_m / self.zmo_m).max(0.0);
