@@ -141,20 +141,29 @@ fn json_vn_shows_both_gust_results() {
     assert!(vn[0]["tuned_vc"].is_null());
 }
 
-/// Copy of the Baruna-1 CSV folder with `extra` appended to its Aircraft sheet.
+/// Copy of the Baruna-1 CSV folder (as `<tmp>/baruna`, with the airfoil it names beside it in
+/// `<tmp>/airfoils`) with `extra` appended to its Aircraft sheet. Read it with [`folder`].
 fn baruna_with(extra: &str) -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("baruna");
+    std::fs::create_dir_all(&folder).unwrap();
+    std::fs::create_dir_all(dir.path().join("airfoils")).unwrap();
+    std::fs::copy("aircraft/airfoils/ms317.dat", dir.path().join("airfoils/ms317.dat")).unwrap();
     for entry in std::fs::read_dir("aircraft/baruna").unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "csv") {
-            std::fs::copy(&path, dir.path().join(path.file_name().unwrap())).unwrap();
+            std::fs::copy(&path, folder.join(path.file_name().unwrap())).unwrap();
         }
     }
-    let aircraft = dir.path().join("Aircraft.csv");
+    let aircraft = folder.join("Aircraft.csv");
     let mut text = std::fs::read_to_string(&aircraft).unwrap();
     text.push_str(extra);
     std::fs::write(&aircraft, text).unwrap();
     dir
+}
+
+fn folder(dir: &tempfile::TempDir) -> std::path::PathBuf {
+    dir.path().join("baruna")
 }
 
 #[test]
@@ -162,15 +171,15 @@ fn gust_method_is_read_from_the_aircraft_sheet() {
     // Default: both for part25.
     assert_eq!(baruna().gust_method, GustMethod::Both);
     let dir = baruna_with("gust_method,pratt,,\n");
-    let ac = read_input(dir.path()).unwrap().aircraft;
+    let ac = read_input(&folder(&dir)).unwrap().aircraft;
     assert_eq!(ac.gust_method, GustMethod::Pratt);
     let env = build(&ac).unwrap();
     let ids: Vec<&str> = env.cases.iter().map(|c| c.id.as_str()).collect();
     let before: Vec<&str> = PRATT_MATRIX_BEFORE.iter().map(|c| c.0).collect();
     assert_eq!(ids, before);
     let dir = baruna_with("gust_method,Tuned-Discrete,,\n");
-    assert_eq!(read_input(dir.path()).unwrap().aircraft.gust_method, GustMethod::TunedDiscrete);
+    assert_eq!(read_input(&folder(&dir)).unwrap().aircraft.gust_method, GustMethod::TunedDiscrete);
     let dir = baruna_with("gust_method,fast,,\n");
-    let e = read_input(dir.path()).unwrap_err().to_string();
+    let e = read_input(&folder(&dir)).unwrap_err().to_string();
     assert!(e.contains("Aircraft!B") && e.contains("expected pratt, tuned-discrete or both in parameter 'gust_method'"), "{e}");
 }
