@@ -37,6 +37,23 @@ pub fn vn_table(diagrams: &[VnDiagram]) -> String {
         );
     }
     let _ = writeln!(s, "(speeds in m/s EAS; rho in kg/m3 at altitude)");
+    if diagrams.iter().any(|d| d.tuned_vc.is_some()) {
+        let _ = writeln!(s, "\n25.341(a) tuned discrete gust beside Pratt:");
+        let _ = writeln!(
+            s,
+            "{:<10} {:>8} {:>9} {:>10} {:>8} {:>8} {:>9} {:>8} {:>8} {:>9}",
+            "mass case", "alt [m]", "H_tuned", "Uds_VC", "dn_VC", "Pratt", "Uds_VD", "dn_VD", "Pratt", "Fg"
+        );
+        for d in diagrams {
+            if let (Some(c), Some(v)) = (&d.tuned_vc, &d.tuned_vd) {
+                let _ = writeln!(
+                    s,
+                    "{:<10} {:>8.0} {:>7.1} m {:>6.2} m/s {:>8.4} {:>8.4} {:>5.2} m/s {:>8.4} {:>8.4} {:>9.4}",
+                    d.mass_case, d.altitude_m, c.h_tuned_m, c.uds_eas_mps, c.delta_n, d.dn_vc, v.uds_eas_mps, v.delta_n, d.dn_vd, c.fg
+                );
+            }
+        }
+    }
     s
 }
 

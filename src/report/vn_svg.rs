@@ -33,6 +33,8 @@ pub enum VnSvgError {
 
 const MANEUVER: RGBColor = RGBColor(31, 90, 180);
 const GUST: RGBColor = RGBColor(200, 40, 40);
+/// Tuned discrete gust points.
+const TUNED: RGBColor = RGBColor(0x8e, 0x24, 0xaa);
 const SPEED_LINE: RGBColor = RGBColor(150, 150, 150);
 const FONT: &str = "sans-serif";
 /// Height of the band of key numbers under each chart [px].
@@ -170,6 +172,27 @@ fn draw_diagram<DB: DrawingBackend>(
     }
     chart.draw_series(LineSeries::new(d.gust_outline(), GUST.stroke_width(1)))?;
 
+    // 25.341(a) tuned discrete gust at VC and VD (when computed): 1 ± Δn_tuned
+    let tuned: Vec<_> = [&d.tuned_vc, &d.tuned_vd].into_iter().flatten().collect();
+    for (i, t) in tuned.iter().enumerate() {
+        for end in [1.0 + t.delta_n, 1.0 - t.delta_n] {
+            let s = chart.draw_series(std::iter::once(TriangleMarker::new((t.v_eas_mps, end), 6, TUNED.filled())))?;
+            if i == 0 && end > 1.0 {
+                s.label("25.341(a) tuned gust 1 ± Δn")
+                    .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, TUNED.filled()));
+            }
+        }
+        chart.draw_series(std::iter::once(
+            EmptyElement::at((t.v_eas_mps, 1.0 - t.delta_n))
+                + Text::new(
+                    format!("H {:.0} m, Uds {:.1} ft/s", t.h_tuned_m, t.uds_eas_mps / crate::envelope::us_units::FOOT_M),
+                    // the VD label goes left of its marker, inside the plot
+                    if i == 0 { (8, 4) } else { (-150, 4) },
+                    (FONT, 12).into_font().color(&TUNED),
+                ),
+        ))?;
+    }
+
     // Maneuver envelope.
     chart
         .draw_series(LineSeries::new(d.maneuver_outline(), MANEUVER.stroke_width(3)))?
@@ -222,6 +245,10 @@ fn draw_notes<DB: DrawingBackend>(
         None => String::new(),
     };
     let dn_vb = d.dn_vb.map(|dn| format!("VB {dn:.3}  ")).unwrap_or_default();
+    let tuned = match (&d.tuned_vc, &d.tuned_vd) {
+        (Some(c), Some(v)) => format!("   |   tuned dn: VC {:.3}  VD {:.3} (H {:.0} m)", c.delta_n, v.delta_n, c.h_tuned_m),
+        _ => String::new(),
+    };
     let warnings = match d.warnings.len() {
         0 => String::new(),
         k => format!("   |   {k} warning(s): see the report"),
@@ -232,7 +259,7 @@ fn draw_notes<DB: DrawingBackend>(
             d.n_pos, d.n_neg, d.n_neg_at_vd, d.vs1_eas_mps, d.va_eas_mps, d.vc_eas_mps, d.vd_eas_mps
         ),
         format!(
-            "rho {:.4} kg/m3  mu {:.2}  Kg {:.4}   |   gust dn: {dn_vb}VC {:.3}  VD {:.3}{warnings}",
+            "rho {:.4} kg/m3  mu {:.2}  Kg {:.4}   |   gust dn: {dn_vb}VC {:.3}  VD {:.3}{tuned}{warnings}",
             d.rho_kg_m3, d.mu, d.kg, d.dn_vc, d.dn_vd
         ),
     ];
