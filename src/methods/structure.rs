@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::loads;
 use crate::methods::standard::StandardResult;
 use crate::model::{Aircraft, CaseKind, LoadCase};
-use crate::sizing::mass::StationThickness;
+use crate::sizing::mass::design_thickness;
 use crate::sizing::stiffness::SectionStiffness;
 
 /// Deflection and twist of one case at limit load.
@@ -63,42 +63,11 @@ fn model_error(what: &str, e: impl std::fmt::Display) -> Error {
     Error::Model(format!("{what}: {e}"))
 }
 
-/// The sized thicknesses per station.
-pub fn sized_thickness(r: &StandardResult) -> Vec<StationThickness> {
-    let s = &r.sizing.sized;
-    (0..s.skin_upper.len())
-        .map(|i| StationThickness {
-            skin_upper_m: s.skin_upper[i].thickness_m,
-            skin_lower_m: s.skin_lower[i].thickness_m,
-            web_front_m: s.web_front[i].thickness_m,
-            web_rear_m: s.web_rear[i].thickness_m,
-            rib_m: s.rib[i].thickness_m,
-        })
-        .collect()
-}
-
-/// The as-designed thicknesses, when every station gives all five.
-pub fn design_thickness(ac: &Aircraft) -> Option<Vec<StationThickness>> {
-    ac.stations
-        .iter()
-        .map(|st| {
-            let d = &st.design;
-            Some(StationThickness {
-                skin_upper_m: d.t_skin_upper_m?,
-                skin_lower_m: d.t_skin_lower_m?,
-                web_front_m: d.t_web_front_m?,
-                web_rear_m: d.t_web_rear_m?,
-                rib_m: d.t_rib_m?,
-            })
-        })
-        .collect()
-}
-
 /// Run the structure stage on a `standard` result.
 pub fn analyse(ac: &Aircraft, r: &StandardResult) -> Result<StructureResult> {
     let sections = &r.sizing.sections;
     let axis_m = axis_positions_m(ac, sections);
-    let stiffness = station_stiffness(ac, sections, &sized_thickness(r)).map_err(|e| model_error("section stiffness", e))?;
+    let stiffness = station_stiffness(ac, sections, &r.sizing.sized.thickness()).map_err(|e| model_error("section stiffness", e))?;
     let design_stiffness = match design_thickness(ac) {
         Some(t) => Some(station_stiffness(ac, sections, &t).map_err(|e| model_error("as-designed section stiffness", e))?),
         None => None,

@@ -20,6 +20,23 @@ pub struct StationThickness {
     pub rib_m: f64,
 }
 
+/// The as-designed thicknesses of the Stations sheet, when every station gives all five.
+pub fn design_thickness(ac: &Aircraft) -> Option<Vec<StationThickness>> {
+    ac.stations
+        .iter()
+        .map(|st| {
+            let d = &st.design;
+            Some(StationThickness {
+                skin_upper_m: d.t_skin_upper_m?,
+                skin_lower_m: d.t_skin_lower_m?,
+                web_front_m: d.t_web_front_m?,
+                web_rear_m: d.t_web_rear_m?,
+                rib_m: d.t_rib_m?,
+            })
+        })
+        .collect()
+}
+
 /// Mass per unit span at one station [kg/m].
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct MassPerSpan {

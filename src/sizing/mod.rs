@@ -198,30 +198,22 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
         sized.rib.push(rib);
     }
 
-    let thickness: Vec<StationThickness> = (0..n)
-        .map(|s| StationThickness {
-            skin_upper_m: sized.skin_upper[s].thickness_m,
-            skin_lower_m: sized.skin_lower[s].thickness_m,
-            web_front_m: sized.web_front[s].thickness_m,
-            web_rear_m: sized.web_rear[s].thickness_m,
-            rib_m: sized.rib[s].thickness_m,
-        })
-        .collect();
-    let mass = mass::mass_breakdown(ac, &sections, &thickness);
-    let design_thickness: Option<Vec<StationThickness>> = ac
-        .stations
-        .iter()
-        .map(|st| {
-            let d = &st.design;
-            Some(StationThickness {
-                skin_upper_m: d.t_skin_upper_m?,
-                skin_lower_m: d.t_skin_lower_m?,
-                web_front_m: d.t_web_front_m?,
-                web_rear_m: d.t_web_rear_m?,
-                rib_m: d.t_rib_m?,
-            })
-        })
-        .collect();
-    let design_mass = design_thickness.map(|t| mass::mass_breakdown(ac, &sections, &t));
+    let mass = mass::mass_breakdown(ac, &sections, &sized.thickness());
+    let design_mass = mass::design_thickness(ac).map(|t| mass::mass_breakdown(ac, &sections, &t));
     Sizing { sections, loads: design_loads, sized, design, mass, design_mass, warnings }
+}
+
+impl Components<ComponentResult> {
+    /// The final thickness of every component at each station.
+    pub fn thickness(&self) -> Vec<StationThickness> {
+        (0..self.skin_upper.len())
+            .map(|s| StationThickness {
+                skin_upper_m: self.skin_upper[s].thickness_m,
+                skin_lower_m: self.skin_lower[s].thickness_m,
+                web_front_m: self.web_front[s].thickness_m,
+                web_rear_m: self.web_rear[s].thickness_m,
+                rib_m: self.rib[s].thickness_m,
+            })
+            .collect()
+    }
 }
