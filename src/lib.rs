@@ -24,6 +24,7 @@ pub mod loads;
 pub mod methods;
 pub mod model;
 pub mod report;
+pub mod si;
 pub mod sizing;
 
 pub use error::{Error, InputError, Location, Result};

@@ -1,16 +1,9 @@
 //! The US customary units in which the airworthiness codes state their numbers (lb, ft, kt,
-//! psf), as exact conversion factors to SI. Only this module converts; the formulas work in SI.
+//! psf), as exact conversion factors to SI (defined once in [`crate::si`]). Only this module
+//! converts; the formulas work in SI.
 
-use crate::model::G0_MPS2;
+pub use crate::si::{FOOT_M, KNOT_MPS, POUND_FORCE_N, POUND_KG};
 
-/// International foot [m] (exact, 1959 agreement).
-pub const FOOT_M: f64 = 0.3048;
-/// International knot = 1852 m/h [m/s] (exact).
-pub const KNOT_MPS: f64 = 1852.0 / 3600.0;
-/// Avoirdupois pound [kg] (exact, 1959 agreement).
-pub const POUND_KG: f64 = 0.453_592_37;
-/// Pound-force = 1 lb × g0 [N] (exact).
-pub const POUND_FORCE_N: f64 = POUND_KG * G0_MPS2;
 /// Pound-force per square foot [Pa] (= 47.880 Pa).
 pub const PSF_PA: f64 = POUND_FORCE_N / (FOOT_M * FOOT_M);
 

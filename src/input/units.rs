@@ -109,15 +109,7 @@ pub struct Unit {
     pub to_si: f64,
 }
 
-const INCH_M: f64 = 0.0254;
-const FOOT_M: f64 = 0.3048;
-const POUND_KG: f64 = 0.453_592_37;
-const STANDARD_GRAVITY: f64 = 9.806_65;
-const POUND_FORCE_N: f64 = POUND_KG * STANDARD_GRAVITY;
-const KNOT_MPS: f64 = 1852.0 / 3600.0;
-const US_GALLON_M3: f64 = 231.0 * INCH_M * INCH_M * INCH_M;
-const SLUG_KG: f64 = POUND_FORCE_N / FOOT_M;
-const DEG_RAD: f64 = std::f64::consts::PI / 180.0;
+use crate::si::{DEGREE_RAD as DEG_RAD, FOOT_M, INCH_M, KNOT_MPS, POUND_FORCE_N, POUND_KG, SLUG_KG, US_GALLON_M3};
 
 /// Normalise a unit string: trim, drop `^`, treat `·`, `*`, `-` between letters and
 /// repeated spaces as one space, and map `²`/`³` to 2/3.

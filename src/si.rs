@@ -1,0 +1,22 @@
+//! Exact definitions of the non-SI units wingbox reads and the regulations use, in SI
+//! (NIST SP 811, appendix B: international yard and pound agreement of 1959, knot = 1852 m/h).
+//! The unit parser and the regulation formulas both use these, so there is one of each.
+
+/// International inch [m].
+pub const INCH_M: f64 = 0.0254;
+/// International foot [m].
+pub const FOOT_M: f64 = 0.3048;
+/// Avoirdupois pound [kg].
+pub const POUND_KG: f64 = 0.453_592_37;
+/// Standard gravity g0 [m/s²] (the pound-force is defined with it).
+pub const STANDARD_GRAVITY_MPS2: f64 = 9.806_65;
+/// Pound-force = 1 lb × g0 [N].
+pub const POUND_FORCE_N: f64 = POUND_KG * STANDARD_GRAVITY_MPS2;
+/// International knot = 1852 m/h [m/s].
+pub const KNOT_MPS: f64 = 1852.0 / 3600.0;
+/// US gallon = 231 in³ [m³].
+pub const US_GALLON_M3: f64 = 231.0 * INCH_M * INCH_M * INCH_M;
+/// Slug = 1 lbf·s²/ft [kg].
+pub const SLUG_KG: f64 = POUND_FORCE_N / FOOT_M;
+/// Degree [rad].
+pub const DEGREE_RAD: f64 = std::f64::consts::PI / 180.0;
