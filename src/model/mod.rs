@@ -17,7 +17,7 @@ pub use planform::{BoxLayout, BoxSection, DesignThickness, Station};
 use serde::Serialize;
 
 /// Standard gravity g0 [m/s²] (ISO 80000-3; used by method `standard`).
-pub const G0_MPS2: f64 = 9.80665;
+pub const G0_MPS2: f64 = crate::si::STANDARD_GRAVITY_MPS2;
 /// ISA sea-level density ρ0 [kg/m³] (ICAO Doc 7488/3).
 pub const RHO0_KG_M3: f64 = 1.225;
 
