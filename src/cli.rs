@@ -49,7 +49,12 @@ pub enum Command {
         /// Method (default: the Aircraft sheet's `method`, else standard).
         #[arg(long, value_enum)]
         method: Option<MethodArg>,
-        /// Turn a legacy-method quirk on or off: NAME=on|off (repeatable; see `wingbox quirks`).
+        /// Turn a legacy-method quirk on or off: NAME=on|off or NAME=<value> (repeatable; all=off
+        /// corrects every one). Switches: lever_arm, strip_width, moment_rule, root_row_duplicate,
+        /// tip_overrides, mass_distribution, wing_mass, fuel_section, n_precedence,
+        /// torque_integrated, torsion_flow, web_exponent, isp_formula, ultimate_factor,
+        /// flight_condition, lift_trim, fuel_mb_tip, inertia_half_rectangle, engine_n_squared
+        /// (`wingbox quirks` describes each).
         #[arg(long = "quirk", value_name = "NAME=on|off")]
         quirks: Vec<String>,
         /// Load cases (default: the Aircraft sheet's `cases`, else generated).
@@ -61,6 +66,19 @@ pub enum Command {
         /// Do not print the summary.
         #[arg(short, long)]
         quiet: bool,
+        /// Write the condensed beam of each mass case (CSV and NASTRAN bulk data) to this folder.
+        #[arg(long, value_name = "DIR")]
+        beam_export: Option<PathBuf>,
+        /// Iterate loads and wing mass: the structure mass in the loads becomes the sized box
+        /// (× mass factors) plus the Stations `nonstructural_mass`, until it settles.
+        #[arg(long)]
+        iterate: bool,
+        /// Relative wing-mass change at which the iteration stops.
+        #[arg(long, default_value_t = 1e-4)]
+        tolerance: f64,
+        /// Largest number of sizings of the iteration.
+        #[arg(long, default_value_t = 30)]
+        max_iterations: usize,
     },
     /// Read and check an input without sizing.
     Validate {
@@ -75,6 +93,15 @@ pub enum Command {
         #[arg(short = 'o', long = "output")]
         output: Option<PathBuf>,
     },
+    /// Tune the 14 CFR 25.341(a) discrete gust: print Δn against the gust gradient H at VC and VD
+    /// per mass case and altitude, and write Δn(H) and Δn(t) as SVG.
+    Gust {
+        /// Aircraft workbook or CSV folder.
+        input: PathBuf,
+        /// SVG file (default outputs/<stem>-gust.svg).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+    },
     /// Write a folder of CSV sheets (Aircraft.csv, Stations.csv, …) as one input workbook.
     Convert {
         /// Folder of CSV files named after the sheets.
@@ -82,6 +109,29 @@ pub enum Command {
         /// Workbook to write.
         output: PathBuf,
     },
+    /// Read a VSPAERO .lod, XFLR5, AVL strip-force, DegenGeom or airfoil file and write what it
+    /// holds as a Stations table (CSV, or a sheet of a workbook) for review.
+    Import {
+        /// The file.
+        input: PathBuf,
+        /// Case of a multi-case file: 1-based number, or alpha=…, mach=…, beta=….
+        #[arg(long)]
+        case: Option<String>,
+        /// Surface: number or name (VSPAERO component, XFLR5 wing, AVL surface, DegenGeom surface).
+        #[arg(long)]
+        surface: Option<String>,
+        /// Which half: auto, starboard or port.
+        #[arg(long)]
+        half: Option<String>,
+        /// Unit of the file's lengths when it has none (VSPAERO, AVL), e.g. ft.
+        #[arg(long)]
+        length_unit: Option<String>,
+        /// Output: a .csv file, or an .xlsx workbook (default: print the CSV).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+    },
+    /// List the quirk switches of method baruna-thesis (for --quirk NAME=on|off).
+    Quirks,
     /// Write the input template workbook.
     Init {
         /// Where to write it (e.g. my-aircraft.xlsx).

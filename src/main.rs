@@ -3,6 +3,13 @@
 use clap::Parser;
 
 fn main() {
+    // A closed pipe (`wingbox size … | head`) ends the process quietly, as for other Unix tools,
+    // instead of a panic in `print!`.
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of SIGPIPE before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = match wingbox::cli::Cli::try_parse() {
         Ok(cli) => cli,
         // --help and --version print to stdout and succeed; a usage error exits 1 (DESIGN §7),

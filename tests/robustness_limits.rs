@@ -101,3 +101,24 @@ fn csv_line_bookkeeping_is_linear() {
     assert_eq!(grid.len(), 1 + 2 * 40_000 - 1);
     assert!(t.elapsed().as_secs_f64() < 5.0, "{:?}", t.elapsed());
 }
+
+/// A file named in a cell (`aero_file`, `airfoil`) that is a device or a folder is refused:
+/// `/dev/zero` would otherwise be read without end.
+#[cfg(unix)]
+#[test]
+fn files_named_in_cells_must_be_regular_files() {
+    let dir = tempfile::tempdir().unwrap();
+    for (param, value) in [("aero_file", "/dev/zero"), ("airfoil", "/dev/zero"), ("aero_file", ".")] {
+        let f = dir.path().join(format!("{param}{}", value.len()));
+        minimal_csv(&f);
+        let mut a = std::fs::read_to_string(f.join("Aircraft.csv")).unwrap();
+        a.push_str(&format!("{param},{value},\n"));
+        std::fs::write(f.join("Aircraft.csv"), a).unwrap();
+        std::fs::write(f.join("Stations.csv"), "y [m],chord [m],cl [-],h_front [m],h_rear [m]\n0,2,0.5,0.24,0.24\n10,2,0.5,0.24,0.24\n").unwrap();
+        let t = std::time::Instant::now();
+        let (code, text) = wingbox(&["validate", f.file_name().unwrap().to_str().unwrap()], dir.path());
+        assert_eq!(code, 1, "{param}={value}: {text}");
+        assert!(text.contains("not a regular file") || text.contains("Is a directory"), "{param}={value}: {text}");
+        assert!(t.elapsed().as_secs() < 10);
+    }
+}

@@ -18,10 +18,13 @@ fn repo(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
 }
 
-/// A copy of the Baruna-1 workbook and CSV folder in a fresh folder.
+/// A copy of the Baruna-1 workbook, CSV folder and airfoil in a fresh folder.
 fn workspace() -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
     std::fs::copy(repo("aircraft/baruna.xlsx"), dir.path().join("baruna.xlsx")).unwrap();
+    let foils = dir.path().join("airfoils");
+    std::fs::create_dir(&foils).unwrap();
+    std::fs::copy(repo("aircraft/airfoils/ms317.dat"), foils.join("ms317.dat")).unwrap();
     let csv = dir.path().join("baruna");
     std::fs::create_dir(&csv).unwrap();
     for e in std::fs::read_dir(repo("aircraft/baruna")).unwrap() {

@@ -44,7 +44,7 @@ pub fn workbook(data: &[u8]) {
         for name in set.names() {
             let _ = set.table(name);
         }
-        if let Ok(ac) = aircraft::build_aircraft(&set, "fuzz") {
+        if let Ok(ac) = aircraft::build_aircraft(&set, "fuzz", std::path::Path::new("fuzz-no-such-folder")) {
             let _ = wingbox::model::validate::validate(&ac, &origin_of(&set));
         }
         let _ = wingbox::input::legacy::read_legacy(&set);
@@ -82,7 +82,7 @@ pub fn csv_sheet(data: &[u8]) {
         grids.push((name.to_string(), g));
     }
     let set = SheetSet::from_grids("fuzz", grids);
-    let Ok(mut ac) = aircraft::build_aircraft(&set, "fuzz") else { return };
+    let Ok(mut ac) = aircraft::build_aircraft(&set, "fuzz", std::path::Path::new("fuzz-no-such-folder")) else { return };
     let Ok(w) = wingbox::model::validate::validate(&ac, &origin_of(&set)) else { return };
     ac.warnings.extend(w);
     // keep each run short: the matrix of a huge model is not what this target explores

@@ -1,7 +1,10 @@
 //! One module per verb: read the input, run the stages, write the outputs, return the exit code.
 
 pub mod convert;
+pub mod gust;
+pub mod import;
 pub mod init;
+pub mod quirks;
 pub mod size;
 pub mod validate;
 pub mod vn;
@@ -31,7 +34,7 @@ pub fn load_cases(ac: &Aircraft) -> Result<(Option<Envelope>, Vec<LoadCase>)> {
 /// (0, or 2 when `--check-design` finds a negative margin).
 pub fn run(cli: Cli) -> Result<i32> {
     match cli.command {
-        Command::Size { input, output, json, method, quirks, cases, check_design, quiet } => size::run(size::SizeOptions {
+        Command::Size { input, output, json, method, quirks, cases, check_design, quiet, beam_export, iterate, tolerance, max_iterations } => size::run(size::SizeOptions {
             input,
             output,
             json,
@@ -40,10 +43,19 @@ pub fn run(cli: Cli) -> Result<i32> {
             cases,
             check_design,
             quiet,
+            beam_export,
+            iterate,
+            iterate_tolerance: tolerance,
+            iterate_max: max_iterations,
         }),
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),
+        Command::Quirks => quirks::run(),
+        Command::Import { input, case, surface, half, length_unit, output } => {
+            import::run(&import::ImportOptions { input, case, surface, half, length_unit, output })
+        }
         Command::Convert { input, output } => convert::run(&input, &output),
         Command::Vn { input, output } => vn::run(&input, output.as_deref()),
+        Command::Gust { input, output } => gust::run(&input, output.as_deref()),
     }
 }

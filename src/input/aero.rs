@@ -811,7 +811,7 @@ pub fn read_aero_file(path: &Path, options: &AeroOptions) -> Result<SpanwiseAero
         )
         .into());
     }
-    let bytes = std::fs::read(path).map_err(|e| Error::Io { path: path.display().to_string(), source: e })?;
+    let bytes = crate::input::sheets::read_bounded(path).map_err(|e| Error::Io { path: path.display().to_string(), source: e })?;
     Ok(read_aero(&bytes, &path.display().to_string(), options)?)
 }
 

@@ -39,7 +39,7 @@ pub struct InputBundle {
 /// of the flight envelope, when one is generated). Warnings land in `aircraft.warnings`.
 pub fn read_input(path: &Path) -> Result<InputBundle, Error> {
     let sheets = sheets::read_sheets(path)?;
-    let mut aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path))?;
+    let mut aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path), &aircraft::base_dir(path))?;
     let origin = origin_of(&sheets);
     let warnings = validate::validate(&aircraft, &origin)?;
     aircraft.warnings.extend(warnings);

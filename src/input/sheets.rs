@@ -29,6 +29,33 @@ pub const MAX_CSV_LINES: usize = 1_048_576;
 /// Largest number of sheets (or CSV files in a folder) read.
 pub const MAX_SHEETS: usize = 1_000;
 
+/// Read a whole input file, refusing what is not a regular file (a folder, a device such as
+/// `/dev/zero`, a pipe) and files over [`MAX_INPUT_BYTES`] — also when they grow while being
+/// read — so no path typed in a cell can make wingbox read without end.
+pub fn read_bounded(path: &Path) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path)?;
+    if !meta.is_file() {
+        return Err(std::io::Error::other("not a regular file"));
+    }
+    let too_big = || {
+        std::io::Error::other(format!(
+            "file is {} MB; wingbox reads input files up to {} MB",
+            meta.len() >> 20,
+            MAX_INPUT_BYTES >> 20
+        ))
+    };
+    if meta.len() > MAX_INPUT_BYTES {
+        return Err(too_big());
+    }
+    let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
+    std::fs::File::open(path)?.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(too_big());
+    }
+    Ok(bytes)
+}
+
 /// The raw sheets of one input, by name, in file order.
 #[derive(Debug, Clone)]
 pub struct SheetSet {
@@ -115,7 +142,7 @@ pub fn read_sheets(path: &Path) -> Result<SheetSet, Error> {
     let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
     match ext.as_str() {
         "xlsx" | "xlsm" | "xlsb" | "xls" | "xla" | "xlam" | "ods" => {
-            let bytes = std::fs::read(path).map_err(|source| Error::Io { path: display.clone(), source })?;
+            let bytes = read_bounded(path).map_err(|source| Error::Io { path: display.clone(), source })?;
             Ok(read_workbook_bytes(&bytes, &display)?)
         }
         "csv" => Err(InputError::new(
@@ -465,7 +492,7 @@ pub fn read_csv_grid(path: &Path, display: &str) -> Result<Vec<Vec<Cell>>, Error
         )
         .into());
     }
-    let bytes = std::fs::read(path).map_err(|source| Error::Io { path: display.to_string(), source })?;
+    let bytes = read_bounded(path).map_err(|source| Error::Io { path: display.to_string(), source })?;
     Ok(parse_csv_bytes(&bytes, display)?)
 }
 

@@ -2,9 +2,12 @@
 
 pub mod beam_export;
 pub mod files;
+pub mod gust_svg;
 pub mod input_workbook;
 pub mod json;
+pub mod method_sheet;
 pub mod sheet;
 pub mod summary;
+pub mod thesis_workbook;
 pub mod vn_svg;
 pub mod workbook;
