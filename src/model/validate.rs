@@ -24,6 +24,10 @@
 //! assert!(e.to_string().contains("chord"), "{e}");
 //! ```
 
+// `!(a > b)` is meant: it is true for NaN, which must fail a check. `InputError` is the
+// project's error type (see src/input/text.rs for the same allowance).
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::result_large_err)]
+
 use std::collections::BTreeMap;
 
 use crate::envelope::Envelope;
