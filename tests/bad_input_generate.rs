@@ -495,6 +495,74 @@ fn entries() -> Vec<(&'static str, Box<dyn Fn(&Path)>)> {
         s[1].1.push(vec![N(20.0), N(1.0), N(0.5), N(0.1), N(0.1)]);
         s
     });
+    // every cell check of the builder, one folder each
+    let stations_with = |header: &'static str, values: [f64; 3]| {
+        let mut s = good();
+        s[1].1[0].push(S(header));
+        for (r, v) in values.iter().enumerate() {
+            s[1].1[r + 1].push(N(*v));
+        }
+        s
+    };
+    let with_sheet = |name: &'static str, rows: Vec<Vec<C>>| {
+        let mut s = good();
+        s.push((name, rows));
+        s
+    };
+    let with_fuel = |extra: Option<(&'static str, Vec<Vec<C>>)>, tank: Vec<C>| {
+        let mut s = good();
+        s.push(("Fuel", vec![vec![S("tank"), S("y_start [m]"), S("y_end [m]"), S("capacity [kg]"), S("usable [-]")], tank]));
+        if let Some(e) = extra {
+            s.push(e);
+        }
+        s
+    };
+    csv!("csv/bad_regulation", with_param("regulation", S("far99")));
+    csv!("csv/cl_min_positive", with_param("cl_min", N(0.5)));
+    csv!("csv/unknown_material", with_param("skin_material", S("Unobtainium")));
+    csv!("csv/explicit_without_load_cases", with_param("cases", S("explicit")));
+    csv!("csv/missing_airfoil_file", with_param("airfoil", S("no_such_foil.dat")));
+    csv!("csv/missing_aero_file", with_param("aero_file", S("no_such_wing.lod")));
+    csv!("csv/negative_y", with_cell("Stations", 1, 0, N(-1.0)));
+    csv!("csv/negative_rear_depth", with_cell("Stations", 2, 4, N(-0.1)));
+    csv!("csv/thickness_ratio_out_of_range", {
+        let mut s = good();
+        s[1].1 = vec![vec![S("y [m]"), S("chord [m]"), S("cl [-]"), S("t_c [-]")]];
+        for (y, tc) in [(0.0, 0.12), (5.0, 1.5), (10.0, 0.1)] {
+            s[1].1.push(vec![N(y), N(2.0), N(0.5), N(tc)]);
+        }
+        s
+    });
+    csv!("csv/negative_design_thickness", stations_with("t_skin_upper [mm]", [2.0, -1.0, 1.0]));
+    csv!("csv/negative_density", {
+        let mut s = with_param("skin_material", S("Light"));
+        s.push((
+            "Materials",
+            vec![
+                vec![S("name"), S("E [GPa]"), S("nu [-]"), S("density [kg/m3]"), S("Fty [MPa]"), S("Ftu [MPa]")],
+                vec![S("Light"), N(70.0), N(0.33), N(-2700.0), N(300.0), N(400.0)],
+            ],
+        ));
+        s
+    });
+    csv!("csv/tank_start_off_wing", with_fuel(None, vec![S("inner"), N(-1.0), N(5.0), N(100.0), N(1.0)]));
+    csv!("csv/tank_negative_capacity", with_fuel(None, vec![S("inner"), N(0.0), N(5.0), N(-100.0), N(1.0)]));
+    csv!("csv/tank_usable_zero", with_fuel(None, vec![S("inner"), N(0.0), N(5.0), N(100.0), N(0.0)]));
+    csv!("csv/fuel_column_unknown_tank", with_fuel(
+        Some(("MassCases", vec![vec![S("case"), S("mass [kg]"), S("fuel:outer [-]")], vec![S("MTOW"), N(5000.0), N(1.0)]])),
+        vec![S("inner"), N(0.0), N(5.0), N(100.0), N(1.0)],
+    ));
+    csv!("csv/mass_case_zero_mass", with_sheet("MassCases", vec![vec![S("case"), S("mass [kg]")], vec![S("Empty"), N(0.0)]]));
+    csv!("csv/point_mass_negative", with_sheet("PointMasses", vec![vec![S("name"), S("y [m]"), S("mass [kg]")], vec![S("pod"), N(2.0), N(-50.0)]]));
+    csv!("csv/load_factor_too_large", with_sheet(
+        "LoadCases",
+        vec![vec![S("case"), S("mass_case"), S("n [-]"), S("v [m/s]")], vec![S("pull"), S("MTOW"), N(25.0), N(80.0)]],
+    ));
+    csv!("csv/load_case_negative_speed", with_sheet(
+        "LoadCases",
+        vec![vec![S("case"), S("mass_case"), S("n [-]"), S("v [m/s]")], vec![S("pull"), S("MTOW"), N(2.5), N(-80.0)]],
+    ));
+    csv!("csv/negative_gauge", with_sheet("Gauges", vec![vec![S("component"), S("t [mm]")], vec![S("skin"), N(-1.0)]]));
     v.push(("csv/latin1_encoding", Box::new(|p: &Path| {
         write_csv_folder(p, &good(), ",", false);
         let mut b = std::fs::read(p.join("Stations.csv")).unwrap();
