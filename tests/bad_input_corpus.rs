@@ -237,3 +237,22 @@ fn library_readers_on_every_importer_file() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// A model-level warning (here: the stations' planform area is a tenth of s_ref) reaches the
+/// summary on screen and the JSON `warnings`.
+#[test]
+fn validation_warnings_reach_the_summary_and_the_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("w");
+    std::fs::create_dir(&f).unwrap();
+    for sheet in ["Aircraft.csv", "Stations.csv"] {
+        let text = std::fs::read_to_string(corpus("csv/good").join(sheet)).unwrap();
+        std::fs::write(f.join(sheet), text.replace("s_ref,40,m2", "s_ref,400,m2")).unwrap();
+    }
+    let (code, text) = run(&["size", "w", "-o", "w.xlsx", "--json", "w.json"], dir.path());
+    assert_eq!(code, 0, "{text}");
+    let warning = "w/Aircraft.csv: Aircraft!B4: the stations' planform area 2∫c dy = 40 m² is 0.1 × s_ref = 400 m²: check the chord and y units";
+    assert!(text.contains(warning), "{text}");
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("w.json")).unwrap()).unwrap();
+    assert!(json["warnings"].as_array().unwrap().iter().any(|w| w == warning), "{}", json["warnings"]);
+}
