@@ -96,6 +96,10 @@ fn mass_consistency_errors() {
     ac.tanks[0].capacity_kg = 3000.0;
     assert!(err(&ac).contains("the fuel of both wings (6000.0 kg) exceeds the aircraft mass (5000 kg)"), "{}", err(&ac));
     let mut ac = base();
+    ac.tanks.push(FuelTank { name: "sliver".into(), y_start_m: 0.0, y_end_m: 2.9e-313, capacity_kg: 100.0, usable_frac: 1.0 });
+    ac.mass_cases[0].fuel_fill = vec![1.0];
+    assert!(err(&ac).contains("tank 'sliver' is 2.9000e-313 m long: a tank must span at least 0.000001 m"), "{}", err(&ac));
+    let mut ac = base();
     ac.point_masses.push(PointMass { name: "engine".into(), y_m: 3.0, x_m: 0.5, mass_kg: 3000.0, cases: None });
     assert!(err(&ac).contains("the point masses of both wings (6000.0 kg) exceed the aircraft mass (5000 kg)"), "{}", err(&ac));
     let mut ac = base();

@@ -690,6 +690,13 @@ fn masses(ac: &Aircraft, o: &Origin, f: &mut Findings) {
                 t.name, t.y_start_m, t.y_end_m
             ));
         }
+        if t.y_end_m > t.y_start_m && t.y_end_m - t.y_start_m < MIN_LENGTH_M {
+            f.error(fuel_sheet.clone(), format!(
+                "tank '{}' is {} m long: a tank must span at least {MIN_LENGTH_M} m (its fuel per metre would be unbounded)",
+                t.name,
+                g(t.y_end_m - t.y_start_m)
+            ));
+        }
         if !ac.stations.iter().any(|st| st.y_m >= t.y_start_m - 1e-12 && st.y_m <= t.y_end_m + 1e-12) {
             f.warn(&fuel_sheet, format!(
                 "tank '{}' ({} … {} m) holds no station: the loads carry its fuel, but the beam model (stiffness, \
