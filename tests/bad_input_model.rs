@@ -76,6 +76,11 @@ fn box_geometry_errors() {
         s.cl = if s.y_m < 5.0 { 0.5 } else { -0.5 };
     }
     assert!(err(&ac).contains("trimming it to n·W needs a clearly positive net lift"), "{}", err(&ac));
+    let mut ac = base();
+    for s in &mut ac.stations {
+        s.cl = 1e-300;
+    }
+    assert!(err(&ac).contains("the section lift coefficients are all but zero (mean |cl| = 1.0000e-300)"), "{}", err(&ac));
 }
 
 #[test]

@@ -66,6 +66,8 @@ pub const MAX_COEFFICIENT: f64 = 1e3;
 /// coefficients) [-].
 pub const MIN_COEFFICIENT: f64 = 1e-3;
 
+/// Smallest mean |cl| over the half wing for trimmed lift [-].
+pub const MIN_MEAN_CL: f64 = 1e-6;
 /// Smallest net trimmed lift shape ∫cl·c dy as a fraction of ∫|cl·c| dy [-].
 pub const MIN_NET_LIFT_FRACTION: f64 = 1e-3;
 
@@ -616,15 +618,22 @@ fn stations(ac: &Aircraft, o: &Origin, f: &mut Findings) {
     }
     // trimmed lift divides by ∫cl·c dy: it must not (nearly) cancel
     if ac.lift_scaling == crate::model::LiftScaling::Trim {
-        let (mut net, mut abs) = (0.0f64, 0.0f64);
+        let (mut net, mut abs, mut area) = (0.0f64, 0.0f64, 0.0f64);
         for w in ac.stations.windows(2) {
             if let [a, b] = w {
                 let dy = b.y_m - a.y_m;
                 net += 0.5 * (a.cl * a.chord_m + b.cl * b.chord_m) * dy;
                 abs += 0.5 * ((a.cl * a.chord_m).abs() + (b.cl * b.chord_m).abs()) * dy;
+                area += 0.5 * (a.chord_m + b.chord_m) * dy;
             }
         }
-        if net.is_finite() && abs.is_finite() && !(net > MIN_NET_LIFT_FRACTION * abs) {
+        if abs.is_finite() && area.is_finite() && abs < MIN_MEAN_CL * area {
+            f.error_hint(
+                o.station_cell(0, "cl"),
+                format!("the section lift coefficients are all but zero (mean |cl| = {}): trimmed lift cannot be scaled from them", g(abs / area)),
+                "give the cl shape (e.g. 0.5 everywhere for a uniform lift), or use lift_scaling = as-given",
+            );
+        } else if net.is_finite() && abs.is_finite() && !(net > MIN_NET_LIFT_FRACTION * abs) {
             f.error_hint(
                 o.station_row(0),
                 format!(
