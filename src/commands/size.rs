@@ -102,6 +102,9 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
                 "{input_name}: method baruna-thesis needs the Legacy and LegacyParameters sheets (the thesis rows and constants; see aircraft/baruna.xlsx)"
             ))
         })?;
+        if opts.iterate || opts.beam_export.is_some() || opts.check_design {
+            return Err(Error::Usage("--iterate, --beam-export and --check-design apply to method standard only".into()));
+        }
         let quirks = Quirks::from_assignments(&opts.quirks).map_err(|e| Error::Usage(format!("--quirk: {e}")))?;
         let sheet = baruna_thesis::compute(legacy, &quirks).map_err(|e| Error::Model(format!("method baruna-thesis: {e}")))?;
         let rows = comparison.unwrap_or_default();
