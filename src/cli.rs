@@ -89,6 +89,29 @@ pub enum Command {
     },
     /// List the quirk switches of method baruna-thesis (for --quirk NAME=on|off).
     Quirks,
+    /// Compare two workbooks cell by cell (values within tolerances, and formula texts); exit 0
+    /// when equal, 1 when they differ, 2 when a file cannot be read.
+    Diff {
+        /// First workbook (e.g. the golden file).
+        a: PathBuf,
+        /// Second workbook.
+        b: PathBuf,
+        /// Relative tolerance on numbers: |a − b| ≤ rel·max(|a|, |b|).
+        #[arg(long, default_value_t = 1e-9)]
+        rel_tol: f64,
+        /// Absolute tolerance on numbers.
+        #[arg(long, default_value_t = 0.0)]
+        abs_tol: f64,
+        /// Compare only this sheet.
+        #[arg(long)]
+        sheet: Option<String>,
+        /// Print at most N differences (the summary line counts them all).
+        #[arg(long, value_name = "N")]
+        max: Option<usize>,
+        /// Compare cached values only, not formula texts.
+        #[arg(long)]
+        no_formulas: bool,
+    },
     /// Write the input template workbook.
     Init {
         /// Where to write it (e.g. my-aircraft.xlsx).

@@ -1,6 +1,7 @@
 //! One module per verb: read the input, run the stages, write the outputs, return the exit code.
 
 pub mod convert;
+pub mod diff;
 pub mod init;
 pub mod quirks;
 pub mod size;
@@ -43,5 +44,8 @@ pub fn run(cli: Cli) -> Result<i32> {
         Command::Quirks => quirks::run(),
         Command::Convert { input, output } => convert::run(&input, &output),
         Command::Vn { input, output } => vn::run(&input, output.as_deref()),
+        Command::Diff { a, b, rel_tol, abs_tol, sheet, max, no_formulas } => {
+            diff::run(diff::DiffArgs { a: &a, b: &b, rel_tol, abs_tol, sheet, max, no_formulas })
+        }
     }
 }

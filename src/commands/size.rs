@@ -98,7 +98,16 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
         w.append(&mut result.warnings);
         result.warnings = w;
     }
-    let extras = report::workbook::Extras { comparison: comparison.as_deref() };
+    let printed = match &bundle.legacy {
+        Some(legacy) => Some(baruna_thesis::compute(legacy, &Quirks::all_on()).map_err(|e| Error::Model(format!("method baruna-thesis: {e}")))?),
+        None => None,
+    };
+    let extras = report::workbook::Extras {
+        comparison: comparison.as_deref(),
+        vn: envelope.as_ref().map(|e| e.diagrams.as_slice()),
+        thesis: bundle.legacy.as_ref().zip(printed.as_ref()),
+        recalc_canary: false,
+    };
     let book = report::workbook::standard_workbook(&ac, &result, &input_name, &extras);
     let written = write_outputs(&opts, book, || {
         let vn = envelope.as_ref().and_then(|e| serde_json::to_value(&e.diagrams).ok()).unwrap_or(serde_json::Value::Array(vec![]));

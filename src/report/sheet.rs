@@ -1,8 +1,27 @@
 //! Writing tables into workbook sheets: `key [unit]` headers with a cell note each, number
-//! formats, frozen header row, autofilter and column widths, in a fixed order so the bytes are
-//! reproducible.
+//! formats, input/link/formula cell styles, column widths from the content, wrapped headers,
+//! in a fixed order so the bytes are reproducible.
+//!
+//! Cell roles follow the usual engineering-spreadsheet convention, explained on every
+//! `Summary` sheet: **blue** = a value typed in (an input as read), **green** = a formula that
+//! only links to a cell of another sheet, **black** = a formula that computes something.
+//!
+//! ```
+//! use rust_xlsxwriter::Workbook;
+//! use wingbox::report::sheet::{write_table, Column, Formats, NumberFormat, Value};
+//!
+//! let mut wb = Workbook::new();
+//! let ws = wb.add_worksheet();
+//! let cols = [Column::new("y", "m", NumberFormat::Fixed(3), "Station"),
+//!             Column::new("twice_y", "m", NumberFormat::Fixed(3), "2 y")];
+//! let next = write_table(ws, &Formats::default(), 0, &cols, 2, |r, c| match c {
+//!     0 => Value::Number(r as f64),
+//!     _ => Value::Formula(format!("2*A{}", r + 2), 2.0 * r as f64),
+//! }).unwrap();
+//! assert_eq!(next, 3);
+//! ```
 
-use rust_xlsxwriter::{Format, FormatAlign, Formula, Note, Worksheet, XlsxError};
+use rust_xlsxwriter::{Color, Format, FormatAlign, FormatBorder, Formula, Note, Worksheet, XlsxError};
 
 /// A cell to write.
 #[derive(Debug, Clone, PartialEq)]
@@ -13,8 +32,10 @@ pub enum Value {
     Number(f64),
     /// Text.
     Text(String),
-    /// A formula with its cached result.
+    /// A formula with its cached numeric result (the value wingbox computed).
     Formula(String, f64),
+    /// A formula with a cached text result (`""` for a formula that shows nothing).
+    FormulaText(String, String),
 }
 
 impl From<f64> for Value {
@@ -38,6 +59,22 @@ impl From<Option<f64>> for Value {
     }
 }
 
+impl Value {
+    /// Whether the cell holds a formula.
+    pub fn is_formula(&self) -> bool {
+        matches!(self, Value::Formula(..) | Value::FormulaText(..))
+    }
+    /// Characters the cell needs on screen with `format` (for column widths).
+    fn display_len(&self, format: NumberFormat) -> usize {
+        let num = |x: f64| if x.is_finite() { format.display(x).chars().count() } else { 0 };
+        match self {
+            Value::Empty => 0,
+            Value::Number(x) | Value::Formula(_, x) => num(*x),
+            Value::Text(s) | Value::FormulaText(_, s) => s.chars().count(),
+        }
+    }
+}
+
 /// How a numeric column is shown.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NumberFormat {
@@ -45,38 +82,107 @@ pub enum NumberFormat {
     General,
     /// Fixed decimals.
     Fixed(u8),
+    /// Fixed decimals with a thousands separator (`#,##0.000`).
+    Grouped(u8),
     /// Scientific with 4 decimals.
     Scientific,
 }
 
 impl NumberFormat {
-    fn code(self) -> String {
+    /// The Excel number format code.
+    pub fn code(self) -> String {
+        let decimals = |d: u8| if d == 0 { String::new() } else { format!(".{}", "0".repeat(d as usize)) };
         match self {
             NumberFormat::General => "General".into(),
-            NumberFormat::Fixed(0) => "0".into(),
-            NumberFormat::Fixed(d) => format!("0.{}", "0".repeat(d as usize)),
+            NumberFormat::Fixed(d) => format!("0{}", decimals(d)),
+            NumberFormat::Grouped(d) => format!("#,##0{}", decimals(d)),
             NumberFormat::Scientific => "0.0000E+00".into(),
+        }
+    }
+    /// Roughly how the value shows with this format (column widths only).
+    fn display(self, x: f64) -> String {
+        match self {
+            NumberFormat::General => {
+                let s = format!("{x}");
+                if s.len() > 11 {
+                    format!("{x:.4e}")
+                } else {
+                    s
+                }
+            }
+            NumberFormat::Fixed(d) => format!("{x:.*}", d as usize),
+            NumberFormat::Grouped(d) => {
+                let s = format!("{:.*}", d as usize, x.abs());
+                let int_len = s.find('.').unwrap_or(s.len());
+                format!("{}{s}{}", if x < 0.0 { "-" } else { "" }, ",".repeat(int_len.saturating_sub(1) / 3))
+            }
+            NumberFormat::Scientific => format!("{x:.4e}"),
+        }
+    }
+}
+
+/// What a column holds, which sets its font colour (see the module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Role {
+    /// Values as read or computed elsewhere (blue).
+    Input,
+    /// Formulas that link to another sheet (green).
+    Link,
+    /// Formulas that compute (black), and plain labels.
+    #[default]
+    Derived,
+}
+
+impl Role {
+    fn font_color(self) -> Color {
+        match self {
+            Role::Input => Color::RGB(0x0000CC),
+            Role::Link => Color::RGB(0x007A33),
+            Role::Derived => Color::Black,
+        }
+    }
+    fn header_color(self) -> Color {
+        match self {
+            Role::Input | Role::Link => Color::RGB(0xFFF2CC),
+            Role::Derived => Color::RGB(0xDCE6F1),
         }
     }
 }
 
 /// A column of a table: header `key [unit]`, the note on the header (meaning, formula,
-/// source), and the number format.
+/// source), the number format and the role of its cells.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Column {
+    /// The key, as used in formulas templates and JSON.
+    pub key: String,
     /// Header text, `key [unit]`.
     pub header: String,
     /// Cell note of the header.
     pub note: String,
     /// Number format of the data cells.
     pub format: NumberFormat,
+    /// Input, link or derived.
+    pub role: Role,
 }
 
 impl Column {
-    /// A column `key [unit]` with a note and a format.
+    /// A column `key [unit]` with a note and a format (role [`Role::Derived`]).
     pub fn new(key: &str, unit: &str, format: NumberFormat, note: &str) -> Column {
         let header = if unit.is_empty() { key.to_string() } else { format!("{key} [{unit}]") };
-        Column { header, note: note.to_string(), format }
+        Column { key: key.to_string(), header, note: note.to_string(), format, role: Role::Derived }
+    }
+    /// The same column with another role.
+    pub fn role(mut self, role: Role) -> Column {
+        self.role = role;
+        self
+    }
+    /// Input column (blue).
+    pub fn input(self) -> Column {
+        self.role(Role::Input)
+    }
+    /// Link column (green).
+    pub fn link(self) -> Column {
+        self.role(Role::Link)
     }
 }
 
@@ -87,18 +193,42 @@ pub struct Formats {
     pub header: Format,
     /// Title cells.
     pub title: Format,
+    /// Sub-title cells (block captions).
+    pub caption: Format,
+    /// Plain notes under a title.
+    pub remark: Format,
 }
 
 impl Default for Formats {
     fn default() -> Self {
         Formats {
-            header: Format::new().set_bold().set_text_wrap().set_align(FormatAlign::Top).set_background_color("#DCE6F1"),
+            header: header_format(Role::Derived),
             title: Format::new().set_bold().set_font_size(13),
+            caption: Format::new().set_bold().set_font_size(11),
+            remark: Format::new().set_italic().set_font_color(Color::RGB(0x595959)),
         }
     }
 }
 
-/// Write a number with `format` (empty cell for non-finite values).
+fn header_format(role: Role) -> Format {
+    Format::new()
+        .set_bold()
+        .set_text_wrap()
+        .set_align(FormatAlign::Top)
+        .set_background_color(role.header_color())
+        .set_border_bottom(FormatBorder::Thin)
+}
+
+/// The data format of a column.
+pub fn data_format(col: &Column) -> Format {
+    let f = Format::new().set_num_format(col.format.code());
+    match col.role {
+        Role::Derived => f,
+        r => f.set_font_color(r.font_color()),
+    }
+}
+
+/// Write one value with `format` (empty cell for non-finite numbers).
 pub fn write_value(ws: &mut Worksheet, row: u32, col: u16, v: &Value, format: &Format) -> Result<(), XlsxError> {
     match v {
         Value::Empty => {}
@@ -107,50 +237,78 @@ pub fn write_value(ws: &mut Worksheet, row: u32, col: u16, v: &Value, format: &F
         }
         Value::Number(_) => {}
         Value::Text(s) => {
-            ws.write_string(row, col, s)?;
+            ws.write_string_with_format(row, col, s, format)?;
         }
         Value::Formula(f, cached) => {
             let formula = Formula::new(f).set_result(format_cached(*cached));
+            ws.write_formula_with_format(row, col, formula, format)?;
+        }
+        Value::FormulaText(f, cached) => {
+            let formula = Formula::new(f).set_result(cached);
             ws.write_formula_with_format(row, col, formula, format)?;
         }
     }
     Ok(())
 }
 
-/// The cached result text of a formula: the shortest decimal that reads back to the same f64.
+/// The cached result text of a formula: the shortest decimal that reads back to the same f64
+/// (`#NUM!` for a non-finite value, as Excel would show it).
 pub fn format_cached(v: f64) -> String {
     if v.is_finite() {
         format!("{v:?}")
     } else {
-        "0".into()
+        "#NUM!".into()
     }
+}
+
+/// Write a header row at `row0`: each header with its note and a width that fits `lens`
+/// (the widest data of each column), wrapping long headers over up to three lines.
+pub fn write_headers(ws: &mut Worksheet, row0: u32, col0: u16, columns: &[Column], lens: &[usize]) -> Result<(), XlsxError> {
+    let mut lines = 1usize;
+    for (c, col) in columns.iter().enumerate() {
+        let cc = col0 + c as u16;
+        ws.write_string_with_format(row0, cc, &col.header, &header_format(col.role))?;
+        if !col.note.is_empty() {
+            let height = (60 + 16 * (col.note.chars().count() / 55) as u32).min(400);
+            ws.insert_note(row0, cc, &Note::new(&col.note).set_author("wingbox").add_author_prefix(false).set_width(380).set_height(height))?;
+        }
+        let header_len = col.header.chars().count();
+        let data = lens.get(c).copied().unwrap_or(0);
+        let width = (data + 2).max(header_len.div_ceil(3) + 2).max(header_len.min(14) + 1).clamp(8, 48);
+        lines = lines.max(header_len.div_ceil(width.saturating_sub(1).max(1)));
+        ws.set_column_width(cc, width as f64)?;
+    }
+    ws.set_row_height(row0, 15.0 * lines.min(3) as f64)?;
+    Ok(())
 }
 
 /// Write a table with its header at `row0`; `cell(r, c)` gives data row r, column c.
 /// Returns the row after the table. Freezing and filters are the caller's choice.
 pub fn write_table(
     ws: &mut Worksheet,
-    formats: &Formats,
+    _formats: &Formats,
     row0: u32,
     columns: &[Column],
     n_rows: usize,
     mut cell: impl FnMut(usize, usize) -> Value,
 ) -> Result<u32, XlsxError> {
-    let data_formats: Vec<Format> = columns.iter().map(|c| Format::new().set_num_format(c.format.code())).collect();
-    for (c, col) in columns.iter().enumerate() {
-        ws.write_string_with_format(row0, c as u16, &col.header, &formats.header)?;
-        if !col.note.is_empty() {
-            ws.insert_note(row0, c as u16, &Note::new(&col.note).set_author("wingbox").add_author_prefix(false).set_width(360).set_height(140))?;
+    let cells: Vec<Vec<Value>> = (0..n_rows).map(|r| (0..columns.len()).map(|c| cell(r, c)).collect()).collect();
+    write_cells(ws, row0, 0, columns, &cells)
+}
+
+/// Write a header row and the given rows of cells at (`row0`, `col0`); returns the next row.
+pub fn write_cells(ws: &mut Worksheet, row0: u32, col0: u16, columns: &[Column], cells: &[Vec<Value>]) -> Result<u32, XlsxError> {
+    let lens: Vec<usize> = (0..columns.len())
+        .map(|c| cells.iter().map(|row| row.get(c).map_or(0, |v| v.display_len(columns[c].format))).max().unwrap_or(0))
+        .collect();
+    write_headers(ws, row0, col0, columns, &lens)?;
+    let formats: Vec<Format> = columns.iter().map(data_format).collect();
+    for (r, row) in cells.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            write_value(ws, row0 + 1 + r as u32, col0 + c as u16, v, &formats[c])?;
         }
-        let width = (col.header.chars().count() as f64 * 0.9).clamp(9.0, 28.0);
-        ws.set_column_width(c as u16, width)?;
     }
-    for r in 0..n_rows {
-        for (c, f) in data_formats.iter().enumerate() {
-            write_value(ws, row0 + 1 + r as u32, c as u16, &cell(r, c), f)?;
-        }
-    }
-    Ok(row0 + 1 + n_rows as u32)
+    Ok(row0 + 1 + cells.len() as u32)
 }
 
 /// Column letters of a 0-based column (A, B, …, AA).

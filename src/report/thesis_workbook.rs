@@ -94,7 +94,7 @@ pub fn thesis_workbook(
         let docs = table.columns();
         let cols: Vec<Column> = docs
             .iter()
-            .map(|d| Column { header: d.header.to_string(), note: format!("{} — {}", d.formula, table.title()), format: F::General })
+            .map(|d| Column { key: d.key.to_string(), header: d.header.to_string(), note: format!("{} — {}", d.formula, table.title()), format: F::General, role: Default::default() })
             .collect();
         let values: Vec<Vec<f64>> = docs.iter().map(|d| sheet.column(table, d.key).unwrap_or_default()).collect();
         let n = values.first().map_or(0, Vec::len);

@@ -1,13 +1,26 @@
-//! The results workbook of a `standard` run: Summary, Inputs, Cases, Loads, Envelope, Sizing,
-//! Margins and Mass, every header `key [unit]` with a note giving meaning, formula and source.
+//! The results workbook of a `standard` run (DESIGN §7): Summary, Inputs, V-n, Cases, Loads,
+//! Envelope, Sizing, Margins, Mass and (for inputs with `Legacy` sheets) Method.
+//!
+//! Every column header is `key [unit]` with a cell note giving the meaning, the formula and its
+//! source; header rows are frozen; long sheets have an autofilter. The key inputs are defined
+//! names (`E_skin`, `Fcy_skin`, `stringer_pitch`, `gauges_skin`, … — see [`defined_names`]) on
+//! the `Inputs` sheet, and every derived cell of `Sizing`, `Margins` and `Mass` is a live
+//! formula over those names and the row's linked inputs, written with the value wingbox
+//! computed as its cached result (module [`crate::report::sizing_sheet`]). Charts: V-n diagrams,
+//! V/M/T envelopes (with the thesis sheet as printed, where there is one), thicknesses sized vs
+//! as-designed vs thesis, and margins along the span. The bytes are identical for identical
+//! inputs (fixed document time, fixed write order).
 
 use rust_xlsxwriter::{DocProperties, ExcelDateTime, Workbook, Worksheet, XlsxError};
 
-use crate::methods::baruna_thesis::ComparisonRow;
+use crate::envelope::VnDiagram;
+use crate::methods::baruna_thesis::{ComparisonRow, LegacyInputs, ThesisSheet};
 use crate::methods::standard::StandardResult;
 use crate::model::Aircraft;
+use crate::report::charts::{scatter, Limits, Series, Style, PALETTE};
+use crate::report::formulas::{absolute, write_formula_table, Spec, TableLayout};
 use crate::report::sheet::{write_table, Column, Formats, NumberFormat as F, Value};
-use crate::sizing::{Check, ComponentResult, Criterion};
+use crate::report::sizing_sheet::{self, SizingLayouts};
 
 /// The fixed document time of every workbook, so identical inputs give identical bytes.
 pub fn fixed_properties(title: &str) -> Result<DocProperties, XlsxError> {
@@ -18,26 +31,80 @@ pub fn fixed_properties(title: &str) -> Result<DocProperties, XlsxError> {
         .set_creation_datetime(&ExcelDateTime::from_ymd(2024, 1, 1)?))
 }
 
-fn add_sheet<'a>(wb: &'a mut Workbook, name: &str) -> Result<&'a mut Worksheet, XlsxError> {
-    let ws = wb.add_worksheet();
+/// A new worksheet called `name`; a formula with an empty cached result shows nothing
+/// (`t="str"`, not the default 0).
+pub fn new_sheet(name: &str) -> Result<Worksheet, XlsxError> {
+    let mut ws = Worksheet::new();
     ws.set_name(name)?;
+    ws.set_formula_result_default("");
     Ok(ws)
 }
-
-const COMPONENTS: [(&str, &str); 5] = [
-    ("skin_upper", "upper cover skin"),
-    ("skin_lower", "lower cover skin"),
-    ("web_front", "front spar web"),
-    ("web_rear", "rear spar web"),
-    ("rib", "rib web"),
-];
 
 /// What a standard workbook shows beside the sizing, when available.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Extras<'a> {
     /// The method comparison (inputs with `Legacy` sheets).
     pub comparison: Option<&'a [ComparisonRow]>,
+    /// The V-n diagrams of the flight envelope (absent when only explicit cases are used).
+    pub vn: Option<&'a [VnDiagram]>,
+    /// The thesis sheet as printed (all quirks on) with its inputs, for the charts that show
+    /// the legacy values against η·b/2.
+    pub thesis: Option<(&'a LegacyInputs, &'a ThesisSheet)>,
+    /// Add a `Canary` sheet with a formula whose cached result is deliberately wrong (1+1
+    /// cached as 999), so an independent recalculation can prove it really recalculated.
+    /// Only for copies made for that check; `wingbox size` never sets it.
+    pub recalc_canary: bool,
 }
+
+/// The defined names of a standard workbook: (name, what it holds). Each refers to one cell
+/// (or, for the gauge lists, one column) of the `Inputs` sheet, in SI units.
+pub fn defined_names() -> Vec<(String, String)> {
+    let mut v: Vec<(String, String)> = [
+        ("s_ref", "reference wing area [m2]"),
+        ("mac", "mean chord of the gust formula [m]"),
+        ("cl_alpha", "airplane lift-curve slope [1/rad]"),
+        ("cl_max", "clean maximum lift coefficient [-]"),
+        ("front_spar", "front spar position x/c [-]"),
+        ("rear_spar", "rear spar position x/c [-]"),
+        ("safety_factor", "ultimate / limit [-]"),
+        ("stringer_pitch", "stringer pitch b_st [m]"),
+        ("stringer_area", "area of one stringer A_st [m2]"),
+        ("smeared_stringer", "A_st/b_st [m] (a formula)"),
+        ("rib_pitch", "rib pitch s [m]"),
+        ("web_stiffener_pitch", "spar-web stiffener pitch [m] (only when given)"),
+        ("k_skin", "skin buckling coefficient K (E-form) [-]"),
+        ("k_web", "web shear buckling coefficient K [-]"),
+        ("k_rib", "rib buckling coefficient K [-]"),
+        ("min_gauge_skin", "minimum skin gauge [m]"),
+        ("min_gauge_web", "minimum web gauge [m]"),
+        ("min_gauge_rib", "minimum rib gauge [m]"),
+        ("gauges_skin", "standard skin gauges [m] (only when given)"),
+        ("gauges_web", "standard web gauges [m] (only when given)"),
+        ("gauges_rib", "standard rib gauges [m] (only when given)"),
+    ]
+    .iter()
+    .map(|(n, d)| (n.to_string(), d.to_string()))
+    .collect();
+    for (p, what) in MATERIAL_PROPERTIES {
+        for comp in MATERIAL_COMPONENTS {
+            v.push((format!("{p}_{comp}"), format!("{comp} material {what}")));
+        }
+    }
+    v
+}
+
+const MATERIAL_PROPERTIES: [(&str, &str); 8] = [
+    ("E", "Young's modulus [Pa]"),
+    ("G", "shear modulus [Pa]"),
+    ("nu", "Poisson's ratio [-]"),
+    ("rho", "density [kg/m3]"),
+    ("Fty", "tensile yield [Pa]"),
+    ("Ftu", "tensile ultimate [Pa]"),
+    ("Fcy", "compressive yield [Pa]"),
+    ("Fsu", "shear ultimate [Pa]"),
+];
+
+const MATERIAL_COMPONENTS: [&str; 4] = ["skin", "spar", "rib", "stringer"];
 
 /// Build the workbook bytes.
 pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str, extras: &Extras) -> Result<Vec<u8>, XlsxError> {
@@ -46,136 +113,313 @@ pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str, extras:
     let fm = Formats::default();
     let ids: Vec<&str> = r.cases.iter().map(|c| c.id.as_str()).collect();
 
-    summary_sheet(add_sheet(&mut wb, "Summary")?, &fm, ac, r, input, &ids)?;
-    inputs_sheet(add_sheet(&mut wb, "Inputs")?, &fm, ac)?;
-    cases_sheet(add_sheet(&mut wb, "Cases")?, &fm, ac, r)?;
-    loads_sheet(add_sheet(&mut wb, "Loads")?, &fm, ac, r)?;
-    envelope_sheet(add_sheet(&mut wb, "Envelope")?, &fm, ac, r, &ids)?;
-    sizing_sheet(add_sheet(&mut wb, "Sizing")?, &fm, ac, r, &ids)?;
-    margins_sheet(add_sheet(&mut wb, "Margins")?, &fm, ac, r, &ids)?;
-    mass_sheet(add_sheet(&mut wb, "Mass")?, &fm, ac, r)?;
-    if let Some(rows) = extras.comparison {
-        crate::report::method_sheet::method_sheet(add_sheet(&mut wb, "Method")?, &fm, rows)?;
+    let mut inputs = new_sheet("Inputs")?;
+    let (stations, names) = inputs_sheet(&mut inputs, &fm, ac)?;
+    let mut cases = new_sheet("Cases")?;
+    cases_sheet(&mut cases, &fm, ac, r)?;
+    let mut loads = new_sheet("Loads")?;
+    let loads_layout = loads_sheet(&mut loads, &fm, ac, r)?;
+    let mut envelope = new_sheet("Envelope")?;
+    let envelope_layout = envelope_sheet(&mut envelope, &fm, ac, r, &ids)?;
+    let mut method = match extras.comparison {
+        Some(rows) => {
+            let mut ws = new_sheet("Method")?;
+            let next = crate::report::method_sheet::method_sheet(&mut ws, &fm, rows)?;
+            Some((ws, next))
+        }
+        None => None,
+    };
+    let thesis_layout = match (&mut method, extras.thesis) {
+        (Some((ws, next)), Some((legacy, sheet))) => Some(crate::report::method_sheet::thesis_along_span(ws, &fm, *next + 1, legacy, sheet)?),
+        _ => None,
+    };
+    let mut sizing = new_sheet("Sizing")?;
+    let mut margins = new_sheet("Margins")?;
+    let mut mass = new_sheet("Mass")?;
+    let lay = sizing_sheet::write(
+        &mut sizing,
+        &mut margins,
+        &mut mass,
+        sizing_sheet::Context { ac, r, ids: &ids, stations: &stations, loads: &loads_layout, envelope: &envelope_layout },
+    )?;
+    envelope_charts(&mut envelope, ac, &envelope_layout, thesis_layout.as_ref())?;
+    thickness_charts(&mut sizing, &lay, &stations, thesis_layout.as_ref())?;
+    margin_chart(&mut margins, &lay)?;
+    let mut summary = new_sheet("Summary")?;
+    summary_sheet(&mut summary, &fm, ac, r, input, &lay)?;
+
+    wb.push_worksheet(summary);
+    wb.push_worksheet(inputs);
+    if let Some(diagrams) = extras.vn {
+        let mut vn = new_sheet("V-n")?;
+        crate::report::vn_sheet::vn_sheet(&mut vn, &fm, diagrams)?;
+        wb.push_worksheet(vn);
+    }
+    wb.push_worksheet(cases);
+    wb.push_worksheet(loads);
+    wb.push_worksheet(envelope);
+    wb.push_worksheet(sizing);
+    wb.push_worksheet(margins);
+    wb.push_worksheet(mass);
+    if let Some((ws, _)) = method {
+        wb.push_worksheet(ws);
+    }
+    if extras.recalc_canary {
+        wb.push_worksheet(canary_sheet()?);
+    }
+    for (name, target) in names {
+        wb.define_name(name, &target)?;
     }
     wb.save_to_buffer()
 }
 
-fn summary_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult, input: &str, ids: &[&str]) -> Result<(), XlsxError> {
+/// The `Canary` sheet of a copy made for a recalculation check: `B3 = 1+1` cached as 999.
+pub fn canary_sheet() -> Result<Worksheet, XlsxError> {
+    let mut ws = new_sheet("Canary")?;
+    ws.write_string(0, 0, "Recalculation canary: this sheet exists only in copies written for the LibreOffice/IronCalc check.")?;
+    ws.write_string(1, 0, "B3 is =1+1 with a deliberately wrong cached result 999: after a real recalculation it shows 2.")?;
+    ws.write_string(2, 0, "canary")?;
+    ws.write_formula(2, 1, rust_xlsxwriter::Formula::new("=1+1").set_result("999"))?;
+    Ok(ws)
+}
+
+/// The colour legend line written on Summary sheets.
+pub const LEGEND: &str = "Cells: blue = input value as read or computed by an earlier stage; green = link to another sheet; black = live formula (cached with wingbox's value). Hover a header for its meaning, formula and source.";
+
+fn summary_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult, input: &str, lay: &SizingLayouts) -> Result<(), XlsxError> {
     ws.write_string_with_format(0, 0, &format!("{} — wing-box sizing, method standard", ac.name), &fm.title)?;
-    let rows: Vec<(&str, Value)> = vec![
-        ("input", input.into()),
-        ("regulation", ac.regulation.name().into()),
-        ("method", "standard".into()),
-        ("load cases", (r.cases.len() as f64).into()),
-        ("safety factor", ac.safety_factor.into()),
-        ("half-wing box mass [kg]", r.sizing.mass.half_wing_kg.into()),
-        ("wing box mass, both wings [kg]", r.sizing.mass.wing_kg.into()),
-        ("input wing mass, both wings [kg]", r.sizing.mass.input_wing_mass_kg.into()),
+    ws.write_string_with_format(1, 0, LEGEND, &fm.remark)?;
+    let mass = &lay.mass_totals;
+    let link = |key: &str| -> Result<Value, XlsxError> {
+        let (row, value) = mass.iter().find(|(k, _, _)| *k == key).map(|(_, row, v)| (*row, *v)).unwrap_or((0, 0.0));
+        Ok(Value::Formula(absolute("Mass", row, 1), value))
+    };
+    let rows: Vec<(&str, Value, &str)> = vec![
+        ("input", input.into(), "The aircraft file"),
+        ("regulation", ac.regulation.name().into(), "Airworthiness code of the load factors and gusts (DESIGN §6)"),
+        ("method", "standard".into(), "DESIGN §5"),
+        ("load cases", (r.cases.len() as f64).into(), "Cases sized for (sheet Cases)"),
+        ("safety factor", ac.safety_factor.into(), "Ultimate / limit (14 CFR 25.303)"),
+        ("half-wing box mass [kg]", link("half_wing")?, "Mass sheet: covers, webs and ribs of one half wing"),
+        ("wing box mass, both wings [kg]", link("wing")?, "Twice the half wing"),
+        ("input wing mass, both wings [kg]", link("input_wing")?, "∫ Stations mass dy, both wings, for comparison"),
     ];
-    let cols = [Column::new("item", "", F::General, ""), Column::new("value", "", F::General, "")];
-    let mut row = write_table(ws, fm, 2, &cols, rows.len(), |i, c| if c == 0 { rows[i].0.into() } else { rows[i].1.clone() })?;
-    row += 1;
-    let comp_cols = [
-        Column::new("component", "", F::General, "Sized component"),
-        Column::new("t_min", "mm", F::Fixed(3), "Smallest sized thickness along the span"),
-        Column::new("t_max", "mm", F::Fixed(3), "Largest sized thickness along the span"),
-        Column::new("MS_min", "-", F::Fixed(3), "Smallest margin of safety MS = allowable/applied − 1 over all stations and criteria"),
-        Column::new("criterion", "", F::General, "Criterion of the smallest margin"),
-        Column::new("case", "", F::General, "Load case of the smallest margin"),
-        Column::new("y", "m", F::Fixed(3), "Station of the smallest margin"),
+    let cols = [
+        Column::new("item", "", F::General, "What the row gives"),
+        Column::new("value", "", F::General, "Value (mass rows link to the Mass sheet)"),
+        Column::new("note", "", F::General, "Where it comes from"),
     ];
-    let sized = components(r);
-    row = write_table(ws, fm, row, &comp_cols, 5, |i, c| {
-        let comp = sized[i];
-        let t = comp.iter().map(|x| x.thickness_m * 1e3);
-        let min = comp
-            .iter()
-            .enumerate()
-            .filter_map(|(s, x)| x.min_margin().map(|m| (m, s)))
-            .min_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
-        match c {
-            0 => COMPONENTS[i].1.into(),
-            1 => t.clone().fold(f64::INFINITY, f64::min).into(),
-            2 => t.fold(f64::NEG_INFINITY, f64::max).into(),
-            3 => min.map(|m| m.0 .0).into(),
-            4 => min.map_or(Value::Empty, |m| m.0 .1.name().into()),
-            5 => min.and_then(|m| m.0 .2).map_or(Value::Empty, |k| ids[k].into()),
-            _ => min.map(|m| ac.stations[m.1].y_m).into(),
-        }
+    let mut row = write_table(ws, fm, 3, &cols, rows.len(), |i, c| match c {
+        0 => rows[i].0.into(),
+        1 => rows[i].1.clone(),
+        _ => rows[i].2.into(),
     })?;
+    row += 1;
+    ws.write_string_with_format(row, 0, "Sized components (live: MIN/MAX over Sizing and Margins)", &fm.caption)?;
+    row = sizing_sheet::summary_components(ws, row + 1, ac, r, lay)?;
     let warnings: Vec<&String> = ac.warnings.iter().chain(&r.warnings).collect();
     if !warnings.is_empty() {
         row += 1;
-        ws.write_string_with_format(row, 0, "warnings", &fm.header)?;
+        ws.write_string_with_format(row, 0, "warnings", &fm.caption)?;
         for (i, w) in warnings.iter().enumerate() {
             ws.write_string(row + 1 + i as u32, 0, w.as_str())?;
         }
     }
     ws.set_column_width(0, 34)?;
-    ws.set_column_width(1, 22)?;
+    ws.set_column_width(1, 24)?;
+    ws.set_column_width(2, 22)?;
     Ok(())
 }
 
-fn components(r: &StandardResult) -> [&Vec<ComponentResult>; 5] {
-    let s = &r.sizing.sized;
-    [&s.skin_upper, &s.skin_lower, &s.web_front, &s.web_rear, &s.rib]
+/// One row of the Inputs parameter table.
+struct Param {
+    key: &'static str,
+    value: Value,
+    unit: &'static str,
+    name: Option<&'static str>,
+    note: &'static str,
 }
 
-fn inputs_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft) -> Result<(), XlsxError> {
-    ws.write_string_with_format(0, 0, "Inputs as read, in SI units", &fm.title)?;
-    let params = crate::report::json::aircraft(ac);
-    let mut flat: Vec<(String, Value)> = Vec::new();
-    if let serde_json::Value::Object(m) = &params {
-        for (k, v) in m {
-            match v {
-                serde_json::Value::Number(n) => flat.push((k.clone(), n.as_f64().into())),
-                serde_json::Value::String(s) => flat.push((k.clone(), s.clone().into())),
-                serde_json::Value::Null => flat.push((k.clone(), Value::Empty)),
-                serde_json::Value::Array(a) if a.iter().all(|x| x.is_number()) => flat.push((
-                    k.clone(),
-                    a.iter().map(|x| x.as_f64().map(|f| format!("{f}")).unwrap_or_default()).collect::<Vec<_>>().join(", ").into(),
-                )),
-                serde_json::Value::Object(mats) if k == "materials" => {
-                    for (comp, mat) in mats {
-                        if let serde_json::Value::Object(props) = mat {
-                            for (pk, pv) in props {
-                                let value = match pv {
-                                    serde_json::Value::Number(n) => n.as_f64().into(),
-                                    serde_json::Value::String(s) => s.clone().into(),
-                                    _ => Value::Empty,
-                                };
-                                flat.push((format!("{comp}_material.{pk}"), value));
-                            }
-                        }
-                    }
-                }
-                _ => {}
+fn p(key: &'static str, value: impl Into<Value>, unit: &'static str, note: &'static str) -> Param {
+    Param { key, value: value.into(), unit, name: None, note }
+}
+fn named(key: &'static str, value: impl Into<Value>, unit: &'static str, note: &'static str) -> Param {
+    Param { key, value: value.into(), unit, name: Some(key), note }
+}
+
+fn list(v: &[f64]) -> Value {
+    v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", ").into()
+}
+
+/// The Inputs sheet; returns the layout of the Stations table (sheet `Inputs`) and the defined
+/// names (name, `=Inputs!$B$7`).
+fn inputs_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft) -> Result<(TableLayout, Vec<(String, String)>), XlsxError> {
+    ws.write_string_with_format(0, 0, "Inputs as read, in SI units (m, kg, N, Pa, s, rad)", &fm.title)?;
+    ws.write_string_with_format(1, 0, "Named cells (column `name`; Formulas ▸ Name Manager) feed the live formulas of Sizing, Margins and Mass: change one and they recompute.", &fm.remark)?;
+    let s = &ac.speeds;
+    let lift = match ac.lift_scaling {
+        crate::model::LiftScaling::Trim => "trim",
+        crate::model::LiftScaling::AsGiven => "as-given",
+    };
+    let mut params = vec![
+        p("name", ac.name.as_str(), "", "Aircraft name"),
+        p("regulation", ac.regulation.name(), "", "part25, part23-normal/utility/acrobatic or custom (DESIGN §6)"),
+        p("mtow", ac.mtow_kg, "kg", "Maximum take-off mass"),
+        p("mzfw", ac.mzfw_kg, "kg", "Maximum zero-fuel mass"),
+        p("mlw", ac.mlw_kg, "kg", "Maximum landing mass"),
+        named("s_ref", ac.s_ref_m2, "m2", "Reference wing area"),
+        p("span", ac.span_m, "m", "Full span b"),
+        p("semi_span", ac.semi_span_m(), "m", "b/2"),
+        named("mac", ac.mac_m, "m", "Mean chord of the gust formula (default S/b)"),
+        p("aspect_ratio", ac.aspect_ratio(), "-", "b²/S"),
+        named("cl_alpha", ac.cl_alpha_per_rad, "1/rad", "Airplane lift-curve slope (gust formula)"),
+        named("cl_max", ac.cl_max, "-", "Clean maximum lift coefficient (VS1)"),
+        p("cl_min", ac.cl_min, "-", "Clean minimum lift coefficient (negative stall)"),
+        p("vc", s.vc_mps, "m/s", "Design cruise speed, EAS"),
+        p("vd", s.vd_mps, "m/s", "Design dive speed, EAS (default 1.25 VC)"),
+        p("va", s.va_mps, "m/s", "Design maneuvering speed, EAS (empty = derived VS1 √n_pos)"),
+        p("vb", s.vb_mps, "m/s", "Design speed for maximum gust intensity, EAS (empty = 25.335(d) minimum)"),
+        p("mc", s.mc, "-", "Design cruise Mach number"),
+        p("md", s.md, "-", "Design dive Mach number"),
+        p("zmo", ac.zmo_m, "m", "Maximum operating altitude"),
+        p("altitudes", list(&ac.altitudes_m), "m", "Altitudes of the load-case matrix"),
+        p("n_pos", ac.n_pos, "-", "Positive limit maneuver load factor override (empty = from the regulation)"),
+        p("n_neg", ac.n_neg, "-", "Negative limit maneuver load factor override"),
+        named("safety_factor", ac.safety_factor, "-", "Ultimate / limit (14 CFR 25.303: 1.5)"),
+        named("front_spar", ac.layout.front_spar_frac, "-", "Front spar position, fraction of chord"),
+        named("rear_spar", ac.layout.rear_spar_frac, "-", "Rear spar position, fraction of chord"),
+        p("reference_axis", ac.layout.reference_axis_frac, "-", "Torsion reference axis, fraction of chord"),
+        named("stringer_pitch", ac.stiffening.stringer_pitch_m, "m", "Cover stringer pitch b_st"),
+        named("stringer_area", ac.stiffening.stringer_area_m2, "m2", "Area of one stringer A_st (0 = plain skin)"),
+        Param { key: "smeared_stringer", value: Value::Empty, unit: "m", name: Some("smeared_stringer"), note: "A_st/b_st: stringer area smeared over the pitch (equivalent thickness t_e = t_s + A_st/b_st, DESIGN §5) — a formula" },
+        named("rib_pitch", ac.stiffening.rib_pitch_m, "m", "Rib pitch s"),
+        Param {
+            key: "web_stiffener_pitch",
+            value: ac.stiffening.web_stiffener_pitch_m.into(),
+            unit: "m",
+            name: ac.stiffening.web_stiffener_pitch_m.map(|_| "web_stiffener_pitch"),
+            note: "Spar-web vertical stiffener pitch (empty = unstiffened: panel width = web depth)",
+        },
+        named("k_skin", ac.buckling.k_skin, "-", "Skin buckling coefficient, σcr = K E (t/b)² (3.62 = k 4, ν 0.3, simply supported; Bruhn C5)"),
+        named("k_web", ac.buckling.k_web, "-", "Web shear buckling coefficient, τcr = K E (t/d)² (4.83 = k_s 5.35, simply supported long plate)"),
+        named("k_rib", ac.buckling.k_rib, "-", "Rib buckling coefficient, σcr = K E (t/h)²"),
+        named("min_gauge_skin", ac.min_gauge.skin_m, "m", "Minimum skin gauge"),
+        named("min_gauge_web", ac.min_gauge.web_m, "m", "Minimum web gauge"),
+        named("min_gauge_rib", ac.min_gauge.rib_m, "m", "Minimum rib gauge"),
+        p("wing_lift_fraction", ac.wing_lift_fraction, "-", "Share of n·W carried by the two wing panels"),
+        p("lift_scaling", lift, "", "trim (cl·c scaled so 2∫l dy = n·W·fraction) or as-given (l = q c cl)"),
+        p("cases", ac.cases_mode.name(), "", "generated, explicit or both"),
+    ];
+    let row0 = 3u32;
+    let smeared_row = params.iter().position(|p| p.key == "smeared_stringer").unwrap_or(0);
+    let stringer_area_row = params.iter().position(|p| p.key == "stringer_area").unwrap_or(0);
+    let stringer_pitch_row = params.iter().position(|p| p.key == "stringer_pitch").unwrap_or(0);
+    params[smeared_row].value = Value::Formula(
+        format!("B{}/B{}", row0 + 2 + stringer_area_row as u32, row0 + 2 + stringer_pitch_row as u32),
+        ac.stiffening.stringer_area_m2 / ac.stiffening.stringer_pitch_m,
+    );
+    let cols = [
+        Column::new("parameter", "", F::General, "Aircraft parameter (DESIGN §4), converted to SI"),
+        Column::new("value", "", F::General, "Value in SI units (blue: as read; black: derived by a formula)").input(),
+        Column::new("unit", "", F::General, "SI unit of the value"),
+        Column::new("name", "", F::General, "Defined name of the value cell, used by the formulas of Sizing, Margins and Mass"),
+        Column::new("note", "", F::General, "Meaning and source"),
+    ];
+    let mut names: Vec<(String, String)> = Vec::new();
+    let mut row = write_table(ws, fm, row0, &cols, params.len(), |i, c| match c {
+        0 => params[i].key.into(),
+        1 => params[i].value.clone(),
+        2 => params[i].unit.into(),
+        3 => params[i].name.map_or(Value::Empty, Value::from),
+        _ => params[i].note.into(),
+    })?;
+    for (i, prm) in params.iter().enumerate() {
+        if let Some(n) = prm.name {
+            names.push((n.to_string(), format!("={}", absolute("Inputs", row0 + 1 + i as u32, 1))));
+        }
+    }
+
+    // materials
+    row += 1;
+    let m = &ac.materials;
+    let mats = [&m.skin, &m.spar, &m.rib, &m.stringer];
+    let cols = [
+        Column::new("component", "", F::General, "Component the material is used for (the names E_skin, Fcy_rib, … refer to these cells)"),
+        Column::new("material", "", F::General, "Material name (Materials sheet or built-in library)").input(),
+        Column::new("E", "Pa", F::Scientific, "Young's modulus (names E_skin, E_spar, E_rib, E_stringer)").input(),
+        Column::new("G", "Pa", F::Scientific, "Shear modulus (default E/(2(1+ν)))").input(),
+        Column::new("nu", "-", F::Fixed(3), "Poisson's ratio").input(),
+        Column::new("rho", "kg/m3", F::Fixed(1), "Density (names rho_skin, …; Mass sheet)").input(),
+        Column::new("Fty", "Pa", F::Scientific, "Tensile yield strength").input(),
+        Column::new("Ftu", "Pa", F::Scientific, "Tensile ultimate strength").input(),
+        Column::new("Fcy", "Pa", F::Scientific, "Compressive yield strength (default Fty)").input(),
+        Column::new("Fsu", "Pa", F::Scientific, "Shear ultimate strength (default 0.6 Ftu)").input(),
+        Column::new("source", "", F::General, "Where the values come from"),
+    ];
+    let mat_row0 = row;
+    row = write_table(ws, fm, row, &cols, 4, |i, c| {
+        let x = mats[i];
+        match c {
+            0 => MATERIAL_COMPONENTS[i].into(),
+            1 => x.name.clone().into(),
+            2 => x.e_pa.into(),
+            3 => x.g_pa.into(),
+            4 => x.nu.into(),
+            5 => x.density_kg_m3.into(),
+            6 => x.fty_pa.into(),
+            7 => x.ftu_pa.into(),
+            8 => x.fcy_pa.into(),
+            9 => x.fsu_pa.into(),
+            _ => x.source.clone().into(),
+        }
+    })?;
+    for (i, comp) in MATERIAL_COMPONENTS.iter().enumerate() {
+        for (c, (prop, _)) in MATERIAL_PROPERTIES.iter().enumerate() {
+            names.push((format!("{prop}_{comp}"), format!("={}", absolute("Inputs", mat_row0 + 1 + i as u32, 2 + c as u16))));
+        }
+    }
+
+    // standard gauges
+    let gauges = [("gauges_skin", &ac.gauges.skin_m), ("gauges_web", &ac.gauges.web_m), ("gauges_rib", &ac.gauges.rib_m)];
+    let n_gauges = gauges.iter().map(|g| g.1.len()).max().unwrap_or(0);
+    if n_gauges > 0 {
+        row += 1;
+        let cols: Vec<Column> = gauges
+            .iter()
+            .map(|(k, _)| Column::new(k, "m", F::Fixed(6), &format!("Standard gauges, ascending (named range {k}): sized thicknesses round up to the next one, 1e-12 relative tolerance (Gauges sheet)")).input())
+            .collect();
+        let g_row0 = row;
+        row = write_table(ws, fm, row, &cols, n_gauges, |i, c| gauges[c].1.get(i).copied().into())?;
+        for (c, (k, v)) in gauges.iter().enumerate() {
+            if !v.is_empty() {
+                let l = crate::report::sheet::col_letter(c);
+                names.push((k.to_string(), format!("=Inputs!${l}${}:${l}${}", g_row0 + 2, g_row0 + 1 + v.len() as u32)));
             }
         }
     }
-    let cols = [
-        Column::new("parameter", "", F::General, "Aircraft parameter (DESIGN §4), converted to SI"),
-        Column::new("value", "SI", F::General, "Value in SI units (m, kg, N, Pa, s, rad)"),
-    ];
-    let mut row = write_table(ws, fm, 2, &cols, flat.len(), |i, c| if c == 0 { flat[i].0.clone().into() } else { flat[i].1.clone() })?;
+
+    // stations
     row += 1;
     let st_cols = [
-        Column::new("y", "m", F::Fixed(4), "Spanwise station from the centreline"),
-        Column::new("chord", "m", F::Fixed(4), "Local chord"),
-        Column::new("x_le", "m", F::Fixed(4), "Leading-edge x, aft positive"),
-        Column::new("cl", "-", F::Fixed(5), "Section lift coefficient (shape)"),
-        Column::new("cm", "-", F::Fixed(5), "Section pitching-moment coefficient about x_ac, nose-up positive"),
-        Column::new("x_ac", "-", F::Fixed(4), "Aerodynamic centre, fraction of chord"),
-        Column::new("h_front", "m", F::Fixed(4), "Front spar depth"),
-        Column::new("h_rear", "m", F::Fixed(4), "Rear spar depth"),
-        Column::new("mass", "kg/m", F::Fixed(3), "Wing structure and systems mass per unit span"),
-        Column::new("x_cg", "-", F::Fixed(4), "Chordwise centre of that mass, fraction of chord"),
-        Column::new("t_skin_upper", "mm", F::Fixed(3), "As-designed upper skin"),
-        Column::new("t_skin_lower", "mm", F::Fixed(3), "As-designed lower skin"),
-        Column::new("t_web_front", "mm", F::Fixed(3), "As-designed front web"),
-        Column::new("t_web_rear", "mm", F::Fixed(3), "As-designed rear web"),
-        Column::new("t_rib", "mm", F::Fixed(3), "As-designed rib"),
+        Column::new("y", "m", F::Fixed(4), "Spanwise station from the centreline").input(),
+        Column::new("chord", "m", F::Fixed(4), "Local chord").input(),
+        Column::new("x_le", "m", F::Fixed(4), "Leading-edge x, aft positive").input(),
+        Column::new("cl", "-", F::Fixed(5), "Section lift coefficient (shape)").input(),
+        Column::new("cm", "-", F::Fixed(5), "Section pitching-moment coefficient about x_ac, nose-up positive").input(),
+        Column::new("x_ac", "-", F::Fixed(4), "Aerodynamic centre, fraction of chord").input(),
+        Column::new("h_front", "m", F::Fixed(4), "Front spar depth").input(),
+        Column::new("h_rear", "m", F::Fixed(4), "Rear spar depth").input(),
+        Column::new("mass", "kg/m", F::Fixed(3), "Wing structure and systems mass per unit span").input(),
+        Column::new("x_cg", "-", F::Fixed(4), "Chordwise centre of that mass, fraction of chord").input(),
+        Column::new("t_skin_upper", "mm", F::Fixed(3), "As-designed upper skin (margin check; empty = not given)").input(),
+        Column::new("t_skin_lower", "mm", F::Fixed(3), "As-designed lower skin").input(),
+        Column::new("t_web_front", "mm", F::Fixed(3), "As-designed front web").input(),
+        Column::new("t_web_rear", "mm", F::Fixed(3), "As-designed rear web").input(),
+        Column::new("t_rib", "mm", F::Fixed(3), "As-designed rib").input(),
     ];
+    ws.write_string_with_format(row, 0, "Stations", &fm.caption)?;
+    row += 1;
+    let st_row0 = row;
     row = write_table(ws, fm, row, &st_cols, ac.stations.len(), |i, c| {
         let s = &ac.stations[i];
         let mm = |v: Option<f64>| Value::from(v.map(|x| x * 1e3));
@@ -197,14 +441,17 @@ fn inputs_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft) -> Result<(), X
             _ => mm(s.design.t_rib_m),
         }
     })?;
+    let keys: Vec<&str> = st_cols.iter().map(|c| c.key.as_str()).collect();
+    let stations = TableLayout::new("Inputs", st_row0, 0, ac.stations.len(), &keys);
+
     if !ac.tanks.is_empty() {
         row += 1;
         let cols = [
-            Column::new("tank", "", F::General, "Wing tank"),
-            Column::new("y_start", "m", F::Fixed(3), "Inboard end"),
-            Column::new("y_end", "m", F::Fixed(3), "Outboard end"),
-            Column::new("capacity", "kg", F::Fixed(1), "Capacity of one side"),
-            Column::new("usable", "-", F::Fixed(3), "Usable fraction"),
+            Column::new("tank", "", F::General, "Wing tank").input(),
+            Column::new("y_start", "m", F::Fixed(3), "Inboard end").input(),
+            Column::new("y_end", "m", F::Fixed(3), "Outboard end").input(),
+            Column::new("capacity", "kg", F::Fixed(1), "Capacity of one side").input(),
+            Column::new("usable", "-", F::Fixed(3), "Usable fraction").input(),
         ];
         row = write_table(ws, fm, row, &cols, ac.tanks.len(), |i, c| {
             let t = &ac.tanks[i];
@@ -220,11 +467,11 @@ fn inputs_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft) -> Result<(), X
     if !ac.point_masses.is_empty() {
         row += 1;
         let cols = [
-            Column::new("name", "", F::General, "Point mass"),
-            Column::new("y", "m", F::Fixed(3), "Spanwise position"),
-            Column::new("x", "m", F::Fixed(3), "Chordwise position of its centre of gravity, aft positive"),
-            Column::new("mass", "kg", F::Fixed(1), "Mass"),
-            Column::new("cases", "", F::General, "Mass cases that carry it (empty = all)"),
+            Column::new("point_mass", "", F::General, "Point mass").input(),
+            Column::new("y", "m", F::Fixed(3), "Spanwise position").input(),
+            Column::new("x", "m", F::Fixed(3), "Chordwise position of its centre of gravity, aft positive").input(),
+            Column::new("mass", "kg", F::Fixed(1), "Mass").input(),
+            Column::new("cases", "", F::General, "Mass cases that carry it (empty = all)").input(),
         ];
         row = write_table(ws, fm, row, &cols, ac.point_masses.len(), |i, c| {
             let p = &ac.point_masses[i];
@@ -238,63 +485,53 @@ fn inputs_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft) -> Result<(), X
         })?;
     }
     row += 1;
-    let mut cols = vec![Column::new("case", "", F::General, "Mass case"), Column::new("mass", "kg", F::Fixed(1), "Aircraft mass")];
+    let mut cols = vec![Column::new("mass_case", "", F::General, "Mass case").input(), Column::new("mass", "kg", F::Fixed(1), "Aircraft mass").input()];
     for t in &ac.tanks {
-        cols.push(Column::new(&format!("fuel:{}", t.name), "-", F::Fixed(3), "Fill fraction of the tank"));
+        cols.push(Column::new(&format!("fuel:{}", t.name), "-", F::Fixed(3), "Fill fraction of the tank").input());
     }
     write_table(ws, fm, row, &cols, ac.mass_cases.len(), |i, c| {
         let m = &ac.mass_cases[i];
         match c {
             0 => m.name.clone().into(),
             1 => m.mass_kg.into(),
-            k => m.fuel_fill[k - 2].into(),
+            k => m.fuel_fill.get(k - 2).copied().into(),
         }
     })?;
-    ws.set_column_width(0, 30)?;
-    ws.set_column_width(1, 24)?;
-    Ok(())
+    ws.set_column_width(0, 22)?;
+    ws.set_column_width(1, 18)?;
+    ws.set_column_width(4, 30)?;
+    ws.set_freeze_panes(row0 + 1, 1)?;
+    Ok((stations, names))
 }
 
 fn cases_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult) -> Result<(), XlsxError> {
-    let cols = [
-        Column::new("case", "", F::General, "Load case id"),
-        Column::new("mass_case", "", F::General, "Mass case"),
-        Column::new("kind", "", F::General, "Flight condition kind"),
-        Column::new("n", "-", F::Fixed(3), "Limit load factor"),
-        Column::new("n_ult", "-", F::Fixed(3), "Ultimate load factor n × safety_factor (14 CFR 25.303)"),
-        Column::new("v_eas", "m/s", F::Fixed(2), "Equivalent airspeed"),
-        Column::new("altitude", "m", F::Fixed(0), "Altitude"),
-        Column::new("q", "Pa", F::Fixed(1), "Dynamic pressure ½ ρ0 V_EAS², ρ0 = 1.225 kg/m³"),
-        Column::new("mass", "kg", F::Fixed(1), "Aircraft mass of the case"),
+    let kind = |i: usize| serde_json::to_value(r.cases[i].kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
+    let specs = vec![
+        Spec::value(Column::new("case", "", F::General, "Load case id: condition (PHAA positive high angle of attack at VA, PLAA at VD, NHAA/NLAA negative, GUST± at VB/VC/VD), mass case, altitude (DESIGN §6)").input(), |i| r.cases[i].id.clone().into()),
+        Spec::value(Column::new("mass_case", "", F::General, "Mass case").input(), |i| ac.mass_cases[r.cases[i].mass_case].name.clone().into()),
+        Spec::value(Column::new("kind", "", F::General, "Flight condition kind").input(), move |i| kind(i).into()),
+        Spec::value(Column::new("n", "-", F::Fixed(4), "Limit load factor (V-n corner or 1 ± Δn gust; 14 CFR 25.333, 25.341)").input(), |i| r.cases[i].n_limit.into()),
+        Spec::formula(Column::new("n_ult", "-", F::Fixed(4), "Ultimate load factor n_ult = n × safety_factor (14 CFR 25.303)"), "{n}*safety_factor", |i| r.cases[i].n_limit * ac.safety_factor),
+        Spec::value(Column::new("v_eas", "m/s", F::Fixed(2), "Equivalent airspeed").input(), |i| r.cases[i].v_eas_mps.into()),
+        Spec::value(Column::new("altitude", "m", F::Fixed(0), "Altitude").input(), |i| r.cases[i].altitude_m.into()),
+        Spec::formula(Column::new("q", "Pa", F::Grouped(1), "Dynamic pressure q = ½ ρ0 V_EAS², ρ0 = 1.225 kg/m³ (DESIGN §3)"), "0.5*1.225*{v_eas}*{v_eas}", |i| r.cases[i].dynamic_pressure_pa()),
+        Spec::value(Column::new("mass", "kg", F::Grouped(1), "Aircraft mass of the case").input(), |i| ac.mass_cases[r.cases[i].mass_case].mass_kg.into()),
     ];
-    let last = write_table(ws, fm, 0, &cols, r.cases.len(), |i, c| {
-        let k = &r.cases[i];
-        match c {
-            0 => k.id.clone().into(),
-            1 => ac.mass_cases[k.mass_case].name.clone().into(),
-            2 => serde_json::to_value(k.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default().into(),
-            3 => k.n_limit.into(),
-            4 => (k.n_limit * ac.safety_factor).into(),
-            5 => k.v_eas_mps.into(),
-            6 => k.altitude_m.into(),
-            7 => k.dynamic_pressure_pa().into(),
-            _ => ac.mass_cases[k.mass_case].mass_kg.into(),
-        }
-    })?;
+    let t = write_formula_table(ws, "Cases", 0, 0, &specs, r.cases.len(), &[])?;
     ws.set_freeze_panes(1, 1)?;
-    ws.autofilter(0, 0, last.saturating_sub(1).max(1), cols.len() as u16 - 1)?;
-    ws.set_column_width(0, 26)?;
+    ws.autofilter(0, 0, t.row(t.n_rows.max(1) - 1), specs.len() as u16 - 1)?;
+    let _ = fm;
     Ok(())
 }
 
-fn loads_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult) -> Result<(), XlsxError> {
+fn loads_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult) -> Result<TableLayout, XlsxError> {
     let n = ac.stations.len();
     let cols = [
-        Column::new("case", "", F::General, "Load case id"),
-        Column::new("y", "m", F::Fixed(4), "Station"),
-        Column::new("V", "kN", F::Fixed(3), "Ultimate shear V = ∫ p dη + Σ P_k over everything outboard (DESIGN §5), lift up positive"),
-        Column::new("M", "kN m", F::Fixed(3), "Ultimate box bending moment M = M_x cosΛ − M_y sinΛ, M_x = ∫ p (η − y) dη + Σ P_k (y_k − y); up-bending positive"),
-        Column::new("T", "kN m", F::Fixed(3), "Ultimate torque about the reference axis T = M_x sinΛ + M_y cosΛ, M_y = ∫ [l (x_ref − x_ac) − n g m' (x_ref − x_cg)] dη + ∫ q c² cm dη + Σ P_k (x_ref − x_k); nose-up positive"),
+        Column::new("case", "", F::General, "Load case id (sheet Cases)").input(),
+        Column::new("y", "m", F::Fixed(4), "Station").input(),
+        Column::new("V", "kN", F::Grouped(3), "Ultimate shear V = ∫ p dη + Σ P_k over everything outboard (DESIGN §5), lift up positive; p = k cl c − n g (m' + m_fuel')").input(),
+        Column::new("M", "kN m", F::Grouped(3), "Ultimate box bending moment M = M_x cosΛ − M_y sinΛ, M_x = ∫ p (η − y) dη + Σ P_k (y_k − y); up-bending positive (DESIGN §5)").input(),
+        Column::new("T", "kN m", F::Grouped(3), "Ultimate torque about the reference axis T = M_x sinΛ + M_y cosΛ, M_y = ∫ [l (x_ref − x_ac) − n g m' (x_ref − x_cg)] dη + ∫ q c² cm dη + Σ P_k (x_ref − x_k); nose-up positive (DESIGN §5)").input(),
     ];
     let rows = r.cases.len() * n;
     let last = write_table(ws, fm, 0, &cols, rows, |i, c| {
@@ -310,20 +547,19 @@ fn loads_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResu
     })?;
     ws.set_freeze_panes(1, 2)?;
     ws.autofilter(0, 0, last.saturating_sub(1).max(1), 4)?;
-    ws.set_column_width(0, 26)?;
-    Ok(())
+    Ok(TableLayout::new("Loads", 0, 0, rows, &["case", "y", "V", "M", "T"]))
 }
 
-fn envelope_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult, ids: &[&str]) -> Result<(), XlsxError> {
+fn envelope_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult, ids: &[&str]) -> Result<TableLayout, XlsxError> {
     let e = &r.loads.envelope;
-    let mut cols = vec![Column::new("y", "m", F::Fixed(4), "Station")];
-    for (q, unit) in [("V", "kN"), ("M", "kN m"), ("T", "kN m")] {
-        cols.push(Column::new(&format!("{q}_max"), unit, F::Fixed(3), &format!("Largest ultimate {q} over all cases")));
-        cols.push(Column::new(&format!("{q}_max_case"), "", F::General, &format!("Case of the largest {q}")));
-        cols.push(Column::new(&format!("{q}_min"), unit, F::Fixed(3), &format!("Smallest ultimate {q} over all cases")));
-        cols.push(Column::new(&format!("{q}_min_case"), "", F::General, &format!("Case of the smallest {q}")));
+    let mut cols = vec![Column::new("y", "m", F::Fixed(4), "Station").input()];
+    for (q, unit, what) in [("V", "kN", "shear"), ("M", "kN m", "bending moment"), ("T", "kN m", "torque")] {
+        cols.push(Column::new(&format!("{q}_max"), unit, F::Grouped(3), &format!("Largest ultimate {what} over all cases (Loads sheet)")).input());
+        cols.push(Column::new(&format!("{q}_max_case"), "", F::General, &format!("Case of the largest {what} (a later case within 1e-9 relative keeps the earlier name)")).input());
+        cols.push(Column::new(&format!("{q}_min"), unit, F::Grouped(3), &format!("Smallest ultimate {what} over all cases")).input());
+        cols.push(Column::new(&format!("{q}_min_case"), "", F::General, &format!("Case of the smallest {what}")).input());
     }
-    write_table(ws, fm, 0, &cols, ac.stations.len(), |s, c| {
+    let last = write_table(ws, fm, 0, &cols, ac.stations.len(), |s, c| {
         if c == 0 {
             return ac.stations[s].y_m.into();
         }
@@ -336,139 +572,69 @@ fn envelope_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardR
         }
     })?;
     ws.set_freeze_panes(1, 1)?;
+    ws.autofilter(0, 0, last.saturating_sub(1).max(1), cols.len() as u16 - 1)?;
+    let keys: Vec<&str> = cols.iter().map(|c| c.key.as_str()).collect();
+    Ok(TableLayout::new("Envelope", 0, 0, ac.stations.len(), &keys))
+}
+
+/// V, M and T envelopes against y, with the thesis as printed where there is one.
+fn envelope_charts(ws: &mut Worksheet, ac: &Aircraft, env: &TableLayout, thesis: Option<&TableLayout>) -> Result<(), XlsxError> {
+    let col0 = env.col0 + 14;
+    let y = env.chart_range("y")?;
+    for (i, (q, unit, what)) in [("V", "kN", "Shear"), ("M", "kN m", "Bending moment"), ("T", "kN m", "Torque")].iter().enumerate() {
+        let mut series = vec![
+            Series::new(&format!("{q}_max (ultimate, all cases)"), y.clone(), env.chart_range(&format!("{q}_max"))?, Style::Line, PALETTE[0]),
+            Series::new(&format!("{q}_min (ultimate, all cases)"), y.clone(), env.chart_range(&format!("{q}_min"))?, Style::Line, PALETTE[1]),
+        ];
+        if let Some(t) = thesis {
+            let label = if *q == "T" { "thesis sheet as printed (per strip, n = 3.15, no 1.5)" } else { "thesis sheet as printed (n = 3.15, no 1.5)" };
+            series.push(Series::new(label, t.chart_range("y")?, t.chart_range(q)?, Style::Dashed, PALETTE[3]));
+        }
+        let chart = scatter(&format!("{what} envelope along the span — {}", ac.name), "y [m]", &format!("{q} [{unit}]"), &series, Limits::default());
+        ws.insert_chart(1 + 22 * i as u32, col0, &chart)?;
+    }
     Ok(())
 }
 
-fn sizing_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult, ids: &[&str]) -> Result<(), XlsxError> {
-    let sz = &r.sizing;
-    let mut cols = vec![
-        Column::new("y", "m", F::Fixed(4), "Station"),
-        Column::new("box_width", "m", F::Fixed(4), "b = (rear_spar − front_spar)·c"),
-        Column::new("depth", "m", F::Fixed(4), "h = (h_front + h_rear)/2"),
-        Column::new("N_upper", "kN/m", F::Fixed(3), "Upper cover compression N = max(M_max, 0)/(b h), ultimate (reference §4.1)"),
-        Column::new("N_lower", "kN/m", F::Fixed(3), "Lower cover compression N = max(−M_min, 0)/(b h), ultimate"),
-        Column::new("q_front", "kN/m", F::Fixed(3), "Front web design |q| = max over cases |V h_f/(h_f²+h_r²) + T/(2A)|"),
-        Column::new("q_rear", "kN/m", F::Fixed(3), "Rear web design |q| = max over cases |V h_r/(h_f²+h_r²) − T/(2A)|"),
-        Column::new("F_crush", "kN", F::Fixed(3), "Rib crushing load F = M² s h t_e b/(2 E I²), I = 2 b t_e (h/2)² (Niu; reference §4.6)"),
+/// Covers, webs and ribs: sized vs as-designed vs thesis thickness against y.
+fn thickness_charts(ws: &mut Worksheet, lay: &SizingLayouts, stations: &TableLayout, thesis: Option<&TableLayout>) -> Result<(), XlsxError> {
+    let sz = &lay.sizing;
+    let y = sz.chart_range("y")?;
+    let yi = stations.chart_range("y")?;
+    let row = sz.row(sz.n_rows) + 2;
+    let groups: [(&str, &[(&str, &str)], &[(&str, &str)]); 3] = [
+        ("Cover skins", &[("t_skin_upper", "upper"), ("t_skin_lower", "lower")], &[("t_skin", "thesis skin (eq 3.4)")]),
+        ("Spar webs", &[("t_web_front", "front"), ("t_web_rear", "rear")], &[("t_front", "thesis front (eq 3.9)"), ("t_rear", "thesis rear (eq 3.9)")]),
+        ("Ribs", &[("t_rib", "rib")], &[("t_rib", "thesis rib (eq 3.13)")]),
     ];
-    for (key, name) in COMPONENTS {
-        cols.push(Column::new(&format!("t_{key}"), "mm", F::Fixed(3), &format!("Sized {name} thickness (rounded up to a standard gauge when Gauges are given)")));
-        cols.push(Column::new(&format!("{key}_governing"), "", F::General, &format!("Criterion that requires the most {name}")));
-        cols.push(Column::new(&format!("{key}_case"), "", F::General, "Load case of the governing criterion"));
-    }
-    let comps = components(r);
-    write_table(ws, fm, 0, &cols, ac.stations.len(), |s, c| {
-        let sec = &sz.sections[s];
-        let dl = &sz.loads;
-        match c {
-            0 => ac.stations[s].y_m.into(),
-            1 => sec.width_m.into(),
-            2 => sec.depth_m.into(),
-            3 => (dl.upper[s].compression_npm * 1e-3).into(),
-            4 => (dl.lower[s].compression_npm * 1e-3).into(),
-            5 => (dl.q_front[s].0 * 1e-3).into(),
-            6 => (dl.q_rear[s].0 * 1e-3).into(),
-            7 => (dl.f_crush[s].0 * 1e-3).into(),
-            k => {
-                let comp = &comps[(k - 8) / 3][s];
-                match (k - 8) % 3 {
-                    0 => (comp.thickness_m * 1e3).into(),
-                    1 => comp.governing.name().into(),
-                    _ => comp.governing_case.map_or(Value::Empty, |i| ids[i].into()),
-                }
+    for (i, (title, comps, legacy)) in groups.iter().enumerate() {
+        let mut series = Vec::new();
+        for (j, (key, label)) in comps.iter().enumerate() {
+            series.push(Series::new(&format!("{label}, sized"), y.clone(), sz.chart_range(key)?, Style::Line, PALETTE[j]));
+            if lay.has_design(key) {
+                series.push(Series::new(&format!("{label}, as designed"), yi.clone(), stations.chart_range(key)?, Style::LineMarkers, PALETTE[2 + j]));
             }
         }
-    })?;
-    ws.set_freeze_panes(1, 1)?;
-    Ok(())
-}
-
-fn criteria_of(comp: &[ComponentResult]) -> Vec<Criterion> {
-    let mut v: Vec<Criterion> = Vec::new();
-    for c in comp.iter().flat_map(|c| c.checks.iter()) {
-        if c.criterion != Criterion::MinimumGauge && !v.contains(&c.criterion) {
-            v.push(c.criterion);
-        }
-    }
-    v
-}
-
-fn margins_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult, ids: &[&str]) -> Result<(), XlsxError> {
-    let comps = components(r);
-    let mut cols = vec![Column::new("y", "m", F::Fixed(4), "Station")];
-    let mut getters: Vec<Box<dyn Fn(usize) -> Value + '_>> = Vec::new();
-    for (ci, (key, name)) in COMPONENTS.iter().enumerate() {
-        let comp = comps[ci];
-        for crit in criteria_of(comp) {
-            cols.push(Column::new(
-                &format!("MS_{key}_{}", crit.key()),
-                "-",
-                F::Fixed(3),
-                &format!("Margin of safety of the sized {name} against {}: MS = allowable/applied − 1 (empty = unloaded)", crit.name()),
-            ));
-            getters.push(Box::new(move |s| comp[s].checks.iter().find(|c| c.criterion == crit).and_then(|c| c.margin).into()));
-        }
-        let design = r.sizing.design.iter()[ci].1;
-        if design.iter().any(Option::is_some) {
-            for crit in criteria_of(comp) {
-                cols.push(Column::new(
-                    &format!("MS_design_{key}_{}", crit.key()),
-                    "-",
-                    F::Fixed(3),
-                    &format!("Margin of the as-designed {name} against {}", crit.name()),
-                ));
-                getters.push(Box::new(move |s| {
-                    design[s].as_ref().and_then(|v: &Vec<Check>| v.iter().find(|c| c.criterion == crit)).and_then(|c| c.margin).into()
-                }));
+        if let Some(t) = thesis {
+            for (j, (key, label)) in legacy.iter().enumerate() {
+                series.push(Series::new(label, t.chart_range("y")?, t.chart_range(key)?, Style::Dashed, PALETTE[4 + j]));
             }
         }
-        cols.push(Column::new(&format!("{key}_min_case"), "", F::General, "Load case of the smallest margin"));
-        getters.push(Box::new(move |s| comp[s].min_margin().and_then(|m| m.2).map_or(Value::Empty, |k| ids[k].into())));
+        let chart = scatter(&format!("{title}: sized vs as-designed vs thesis"), "y [m]", "thickness [mm]", &series, Limits { y_min: Some(0.0), ..Limits::default() });
+        ws.insert_chart(row, 1 + 12 * i as u16, &chart)?;
     }
-    write_table(ws, fm, 0, &cols, ac.stations.len(), |s, c| if c == 0 { ac.stations[s].y_m.into() } else { getters[c - 1](s) })?;
-    ws.set_freeze_panes(1, 1)?;
     Ok(())
 }
 
-fn mass_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult) -> Result<(), XlsxError> {
-    let m = &r.sizing.mass;
-    let cols = [
-        Column::new("y", "m", F::Fixed(4), "Station"),
-        Column::new("upper_skin", "kg/m", F::Fixed(3), "ρ_skin t_upper b"),
-        Column::new("lower_skin", "kg/m", F::Fixed(3), "ρ_skin t_lower b"),
-        Column::new("stringers", "kg/m", F::Fixed(3), "2 ρ_stringer (A_st/b_st) b (both covers)"),
-        Column::new("webs", "kg/m", F::Fixed(3), "ρ_spar (t_f h_f + t_r h_r)"),
-        Column::new("ribs", "kg/m", F::Fixed(3), "ρ_rib t_rib b h / s"),
-        Column::new("total", "kg/m", F::Fixed(3), "Sum"),
-        Column::new("input_mass", "kg/m", F::Fixed(3), "Wing structure mass per span of the Stations sheet"),
-    ];
-    let row = write_table(ws, fm, 0, &cols, ac.stations.len(), |s, c| {
-        let p = &m.per_span[s];
-        match c {
-            0 => ac.stations[s].y_m.into(),
-            1 => p.upper_skin.into(),
-            2 => p.lower_skin.into(),
-            3 => p.stringers.into(),
-            4 => p.webs.into(),
-            5 => p.ribs.into(),
-            6 => p.total().into(),
-            _ => ac.stations[s].mass_kg_per_m.into(),
-        }
-    })?;
-    let totals: Vec<(&str, f64)> = vec![
-        ("upper cover, half wing [kg]", m.upper_cover_kg),
-        ("lower cover, half wing [kg]", m.lower_cover_kg),
-        ("webs, half wing [kg]", m.webs_kg),
-        ("ribs, half wing [kg]", m.ribs_kg),
-        ("box, half wing [kg]", m.half_wing_kg),
-        ("box, both wings [kg]", m.wing_kg),
-        ("input wing mass, both wings [kg]", m.input_wing_mass_kg),
-    ];
-    let cols = [
-        Column::new("item", "", F::General, "Integrated by the trapezoid rule over the stations"),
-        Column::new("mass", "kg", F::Fixed(2), ""),
-    ];
-    write_table(ws, fm, row + 1, &cols, totals.len(), |i, c| if c == 0 { totals[i].0.into() } else { totals[i].1.into() })?;
-    ws.set_freeze_panes(1, 1)?;
+/// Smallest margin of each sized component along the span.
+fn margin_chart(ws: &mut Worksheet, lay: &SizingLayouts) -> Result<(), XlsxError> {
+    let m = &lay.margins;
+    let y = m.chart_range("y")?;
+    let mut series = Vec::new();
+    for (i, (key, name)) in sizing_sheet::COMPONENTS.iter().enumerate() {
+        series.push(Series::new(&format!("{name} (sized)"), y.clone(), m.chart_range(&format!("MS_min_{key}"))?, Style::Line, PALETTE[i]));
+    }
+    let chart = scatter("Smallest margin of safety of each sized component (axis clipped at 2)", "y [m]", "MS [-]", &series, Limits { y_min: Some(-0.1), y_max: Some(2.0), ..Limits::default() });
+    ws.insert_chart(m.row(m.n_rows) + 2, 1, &chart)?;
     Ok(())
 }

@@ -1,0 +1,124 @@
+//! Native Excel charts of the workbooks (rust_xlsxwriter scatter charts): a small builder that
+//! takes series as sheet ranges with a line style, so every chart of wingbox looks alike
+//! (same palette, dashed lines for the legacy sheet, markers for points).
+
+use rust_xlsxwriter::{
+    Chart, ChartFormat, ChartLegendPosition, ChartLine, ChartLineDashType, ChartMarker, ChartMarkerType, ChartSolidFill,
+    ChartType, Color,
+};
+
+/// A sheet range of one column: (sheet, first row, column, last row, column), 0-based.
+pub type Range = (String, u32, u16, u32, u16);
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Style {
+    /// Solid line.
+    Line,
+    /// Dashed line.
+    Dashed,
+    /// Dotted line.
+    Dotted,
+    /// Markers only, no line.
+    Markers,
+    /// Line with markers.
+    LineMarkers,
+}
+
+/// One series of a scatter chart.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend name.
+    pub name: String,
+    /// x values.
+    pub x: Range,
+    /// y values.
+    pub y: Range,
+    /// Line style.
+    pub style: Style,
+    /// Colour (RGB).
+    pub color: u32,
+}
+
+impl Series {
+    /// A series `name` of `y` against `x`.
+    pub fn new(name: &str, x: Range, y: Range, style: Style, color: u32) -> Series {
+        Series { name: name.to_string(), x, y, style, color }
+    }
+}
+
+/// The palette: blue, orange, green, red, purple, brown, grey.
+pub const PALETTE: [u32; 7] = [0x1F77B4, 0xFF7F0E, 0x2CA02C, 0xD62728, 0x9467BD, 0x8C564B, 0x7F7F7F];
+
+/// Axis limits that are fixed rather than automatic.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Limits {
+    /// y-axis minimum.
+    pub y_min: Option<f64>,
+    /// y-axis maximum.
+    pub y_max: Option<f64>,
+    /// x-axis minimum.
+    pub x_min: Option<f64>,
+}
+
+/// A scatter chart with straight lines: `title`, axis names, series, fixed limits.
+pub fn scatter(title: &str, x_name: &str, y_name: &str, series: &[Series], limits: Limits) -> Chart {
+    let mut chart = Chart::new(ChartType::ScatterStraight);
+    for s in series {
+        let line_color = Color::RGB(s.color);
+        let mut line = ChartLine::new();
+        line.set_color(line_color).set_width(1.75);
+        match s.style {
+            Style::Dashed => {
+                line.set_dash_type(ChartLineDashType::Dash);
+            }
+            Style::Dotted => {
+                line.set_dash_type(ChartLineDashType::RoundDot);
+            }
+            _ => {}
+        }
+        let mut format = ChartFormat::new();
+        if s.style == Style::Markers {
+            format.set_no_line();
+        } else {
+            format.set_line(&line);
+        }
+        let marker = match s.style {
+            Style::Markers | Style::LineMarkers => {
+                let mut m = ChartMarker::new();
+                m.set_type(ChartMarkerType::Circle).set_size(5).set_format(
+                    ChartFormat::new().set_solid_fill(ChartSolidFill::new().set_color(line_color)).set_line(ChartLine::new().set_color(line_color)),
+                );
+                m
+            }
+            _ => {
+                let mut m = ChartMarker::new();
+                m.set_none();
+                m
+            }
+        };
+        chart
+            .add_series()
+            .set_name(s.name.as_str())
+            .set_categories((s.x.0.as_str(), s.x.1, s.x.2, s.x.3, s.x.4))
+            .set_values((s.y.0.as_str(), s.y.1, s.y.2, s.y.3, s.y.4))
+            .set_format(&mut format)
+            .set_marker(&marker);
+    }
+    chart.title().set_name(title);
+    chart.x_axis().set_name(x_name);
+    chart.y_axis().set_name(y_name);
+    chart.y_axis().set_major_gridlines(true);
+    if let Some(v) = limits.y_min {
+        chart.y_axis().set_min(v);
+    }
+    if let Some(v) = limits.y_max {
+        chart.y_axis().set_max(v);
+    }
+    if let Some(v) = limits.x_min {
+        chart.x_axis().set_min(v);
+    }
+    chart.legend().set_position(ChartLegendPosition::Bottom);
+    chart.set_width(720).set_height(420);
+    chart
+}

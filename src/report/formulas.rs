@@ -1,0 +1,330 @@
+//! Live formulas in the workbooks: tables whose cells are written from templates that name
+//! columns by key (`{depth}`, `{Sizing!t_upper}`), so a formula reads like the equation it
+//! implements; the Excel forms of the sizing equations that have no one-line Excel spelling
+//! (the stiffened-skin buckling cubic, rounding up to a standard gauge); and sheet-qualified
+//! cell references.
+//!
+//! Every formula is written with its cached result — the value wingbox computed in Rust — so a
+//! spreadsheet shows the numbers before it recalculates, and an independent engine (IronCalc in
+//! `cargo test`, LibreOffice in `.ci/run`) can check that the formula gives that value.
+//!
+//! Only functions IronCalc evaluates are used: arithmetic, `SUM`, `SUMPRODUCT`, `MAX`, `MIN`,
+//! `ABS`, `SIGN`, `SQRT`, `COS`, `ACOS`, `IF`, `OR`, `COUNT`, `COUNTIF`, `SMALL`.
+//!
+//! # Template syntax
+//!
+//! | template | expands to (data row r of a table whose header is on sheet row 0) |
+//! |---|---|
+//! | `{depth}` | the `depth` cell of row r of the same table, e.g. `P5` |
+//! | `{shear@+1}` / `{shear@-1}` | the row below / above |
+//! | `{shear@last}` / `{shear@first}` | the last / first data row, row-anchored (`I$41`) |
+//! | `{shear@=3}` | data row 3 (0-based), relative (`I5`) |
+//! | `{y@all}` | the whole column, anchored (`$A$2:$A$43`) |
+//! | `{Sizing!t_upper}` | the cell of another table (given to the writer), same row rules |
+//!
+//! ```
+//! use wingbox::report::formulas::{expand, TableLayout};
+//!
+//! let t = TableLayout::new("Sizing", 0, 0, 10, &["y", "chord", "box_width"]);
+//! let f = expand("(rear_spar-front_spar)*{chord}", 2, &t, &[]).unwrap();
+//! assert_eq!(f, "(rear_spar-front_spar)*B4");
+//! assert_eq!(expand("SUM({y}:{y@last})", 0, &t, &[]).unwrap(), "SUM(A2:A$11)");
+//! ```
+
+use rust_xlsxwriter::{Worksheet, XlsxError};
+
+use crate::report::sheet::{col_letter, write_cells, Column, Value};
+
+/// Where a table is on its sheet, for references to its cells by column key.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableLayout {
+    /// Sheet name.
+    pub sheet: String,
+    /// Header row (0-based sheet row); data row r is on sheet row `header_row + 1 + r`.
+    pub header_row: u32,
+    /// First column (0-based).
+    pub col0: u16,
+    /// Number of data rows.
+    pub n_rows: usize,
+    keys: Vec<String>,
+}
+
+impl TableLayout {
+    /// A layout with the column `keys` in order from `col0`.
+    pub fn new(sheet: &str, header_row: u32, col0: u16, n_rows: usize, keys: &[&str]) -> TableLayout {
+        TableLayout { sheet: sheet.into(), header_row, col0, n_rows, keys: keys.iter().map(|k| k.to_string()).collect() }
+    }
+    /// 0-based sheet column of `key`.
+    pub fn col(&self, key: &str) -> Option<u16> {
+        self.keys.iter().position(|k| k == key).map(|i| self.col0 + i as u16)
+    }
+    /// 0-based sheet row of data row `r`.
+    pub fn row(&self, r: usize) -> u32 {
+        self.header_row + 1 + r as u32
+    }
+    /// Column letters of `key`.
+    pub fn letters(&self, key: &str) -> Result<String, XlsxError> {
+        self.col(key)
+            .map(|c| col_letter(c as usize))
+            .ok_or_else(|| XlsxError::ParameterError(format!("no column `{key}` in the table on sheet {}", self.sheet)))
+    }
+    /// `B12`-style reference of `key` at data row `r`.
+    pub fn cell(&self, key: &str, r: usize) -> Result<String, XlsxError> {
+        Ok(format!("{}{}", self.letters(key)?, self.row(r) + 1))
+    }
+    /// `Sheet!B12` reference (sheet quoted when needed).
+    pub fn qualified(&self, key: &str, r: usize) -> Result<String, XlsxError> {
+        Ok(format!("{}!{}", quote_sheet(&self.sheet), self.cell(key, r)?))
+    }
+    /// `Sheet!$B$2:$B$43`: the whole data column of `key`.
+    pub fn column_range(&self, key: &str) -> Result<String, XlsxError> {
+        let l = self.letters(key)?;
+        Ok(format!("{}!${l}${}:${l}${}", quote_sheet(&self.sheet), self.row(0) + 1, self.row(self.n_rows.saturating_sub(1)) + 1))
+    }
+    /// (sheet, first row, col, last row, col) of the data column of `key`, for chart ranges.
+    pub fn chart_range(&self, key: &str) -> Result<(String, u32, u16, u32, u16), XlsxError> {
+        let c = self.col(key).ok_or_else(|| XlsxError::ParameterError(format!("no column `{key}` on {}", self.sheet)))?;
+        Ok((self.sheet.clone(), self.row(0), c, self.row(self.n_rows.saturating_sub(1)), c))
+    }
+}
+
+/// A sheet name as written in a reference: bare when it is letters, digits and `_` not
+/// starting with a digit, else in single quotes (`'V-n'`).
+pub fn quote_sheet(name: &str) -> String {
+    let bare = name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') && !name.starts_with(|c: char| c.is_ascii_digit());
+    if bare {
+        name.to_string()
+    } else {
+        format!("'{}'", name.replace('\'', "''"))
+    }
+}
+
+/// An absolute reference `Sheet!$B$3` to a single cell (0-based row and column).
+pub fn absolute(sheet: &str, row: u32, col: u16) -> String {
+    format!("{}!${}${}", quote_sheet(sheet), col_letter(col as usize), row + 1)
+}
+
+/// Expand the `{…}` placeholders of `template` for data row `r` of the table `here`, with
+/// `others` the tables of other sheets that `{Sheet!key}` may name.
+pub fn expand(template: &str, r: usize, here: &TableLayout, others: &[&TableLayout]) -> Result<String, XlsxError> {
+    let mut out = String::with_capacity(template.len() + 16);
+    let mut rest = template;
+    while let Some(open) = rest.find('{') {
+        out.push_str(&rest[..open]);
+        let close = rest[open..]
+            .find('}')
+            .ok_or_else(|| XlsxError::ParameterError(format!("unclosed {{ in formula template {template}")))?;
+        let token = &rest[open + 1..open + close];
+        out.push_str(&reference(token, r, here, others, template)?);
+        rest = &rest[open + close + 1..];
+    }
+    out.push_str(rest);
+    Ok(out)
+}
+
+fn reference(token: &str, r: usize, here: &TableLayout, others: &[&TableLayout], template: &str) -> Result<String, XlsxError> {
+    let bad = |why: &str| XlsxError::ParameterError(format!("formula template {template}: {{{token}}}: {why}"));
+    let (table, body, qualify) = match token.rfind('!') {
+        Some(i) => {
+            let sheet = &token[..i];
+            let t = others.iter().find(|t| t.sheet == sheet).ok_or_else(|| bad("unknown sheet"))?;
+            (*t, &token[i + 1..], true)
+        }
+        None => (here, token, false),
+    };
+    let (key, modifier) = match body.find('@') {
+        Some(i) => (&body[..i], Some(&body[i + 1..])),
+        None => (body, None),
+    };
+    let letters = table.letters(key).map_err(|_| bad("unknown column"))?;
+    let prefix = if qualify { format!("{}!", quote_sheet(&table.sheet)) } else { String::new() };
+    let row_of = |data_row: i64| -> Result<u32, XlsxError> {
+        if data_row < 0 || data_row as usize >= table.n_rows.max(1) {
+            return Err(bad("row outside the table"));
+        }
+        Ok(table.row(data_row as usize) + 1)
+    };
+    let r = r as i64;
+    Ok(match modifier {
+        None => format!("{prefix}{letters}{}", row_of(r)?),
+        Some("last") => format!("{prefix}{letters}${}", row_of(table.n_rows as i64 - 1)?),
+        Some("first") => format!("{prefix}{letters}${}", row_of(0)?),
+        Some("all") => {
+            format!("{prefix}${letters}${}:${letters}${}", row_of(0)?, row_of(table.n_rows as i64 - 1)?)
+        }
+        Some(m) if m.starts_with('=') => {
+            let k: i64 = m[1..].parse().map_err(|_| bad("bad row"))?;
+            format!("{prefix}{letters}{}", row_of(k)?)
+        }
+        Some(m) => {
+            let d: i64 = m.trim_start_matches('+').parse().map_err(|_| bad("bad row offset"))?;
+            format!("{prefix}{letters}{}", row_of(r + d)?)
+        }
+    })
+}
+
+/// The cached result of a formula cell.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cached {
+    /// A number.
+    Number(f64),
+    /// A text.
+    Text(String),
+    /// The formula shows nothing (`""`): e.g. the margin of an unloaded component.
+    Blank,
+}
+
+impl From<f64> for Cached {
+    fn from(v: f64) -> Self {
+        Cached::Number(v)
+    }
+}
+impl From<Option<f64>> for Cached {
+    fn from(v: Option<f64>) -> Self {
+        v.map_or(Cached::Blank, Cached::Number)
+    }
+}
+impl From<String> for Cached {
+    fn from(v: String) -> Self {
+        Cached::Text(v)
+    }
+}
+impl From<&str> for Cached {
+    fn from(v: &str) -> Self {
+        Cached::Text(v.to_string())
+    }
+}
+
+type RowFn<'a, T> = Box<dyn Fn(usize) -> T + 'a>;
+
+/// How the cells of one column are made.
+pub enum CellSpec<'a> {
+    /// A value per row.
+    Value(RowFn<'a, Value>),
+    /// A formula template per row (expanded with [`expand`]) and its cached result.
+    Formula(RowFn<'a, String>, RowFn<'a, Cached>),
+}
+
+/// One column of a formula table.
+pub struct Spec<'a> {
+    /// Header, note, format and role.
+    pub column: Column,
+    /// The cells.
+    pub cell: CellSpec<'a>,
+}
+
+impl<'a> Spec<'a> {
+    /// A column of values.
+    pub fn value(column: Column, value: impl Fn(usize) -> Value + 'a) -> Spec<'a> {
+        Spec { column, cell: CellSpec::Value(Box::new(value)) }
+    }
+    /// A column with one template for every row.
+    pub fn formula<C: Into<Cached>>(column: Column, template: impl Into<String>, cached: impl Fn(usize) -> C + 'a) -> Spec<'a> {
+        let t: String = template.into();
+        Spec { column, cell: CellSpec::Formula(Box::new(move |_| t.clone()), Box::new(move |r| cached(r).into())) }
+    }
+    /// A column whose template depends on the row (first row, tip row, …).
+    pub fn formula_rows<C: Into<Cached>>(
+        column: Column,
+        template: impl Fn(usize) -> String + 'a,
+        cached: impl Fn(usize) -> C + 'a,
+    ) -> Spec<'a> {
+        Spec { column, cell: CellSpec::Formula(Box::new(template), Box::new(move |r| cached(r).into())) }
+    }
+}
+
+/// Write a table of [`Spec`] columns with its header on sheet row `row0`, from column `col0`;
+/// returns its layout (for references from other tables).
+pub fn write_formula_table(
+    ws: &mut Worksheet,
+    sheet: &str,
+    row0: u32,
+    col0: u16,
+    specs: &[Spec],
+    n_rows: usize,
+    others: &[&TableLayout],
+) -> Result<TableLayout, XlsxError> {
+    let keys: Vec<&str> = specs.iter().map(|s| s.column.key.as_str()).collect();
+    let layout = TableLayout::new(sheet, row0, col0, n_rows, &keys);
+    let mut cells = Vec::with_capacity(n_rows);
+    for r in 0..n_rows {
+        let mut row = Vec::with_capacity(specs.len());
+        for s in specs {
+            row.push(match &s.cell {
+                CellSpec::Value(f) => f(r),
+                CellSpec::Formula(t, cached) => {
+                    let text = expand(&t(r), r, &layout, others)?;
+                    match cached(r) {
+                        Cached::Number(x) => Value::Formula(text, x),
+                        Cached::Text(s) => Value::FormulaText(text, s),
+                        Cached::Blank => Value::FormulaText(text, String::new()),
+                    }
+                }
+            });
+        }
+        cells.push(row);
+    }
+    let columns: Vec<Column> = specs.iter().map(|s| s.column.clone()).collect();
+    write_cells(ws, row0, col0, &columns, &cells)?;
+    Ok(layout)
+}
+
+/// Excel form of the positive root t [m] of t³ + a t² − C = 0 (C > 0, a ≥ 0), the stiffened
+/// skin buckling requirement K E t² (t + a)/b² = N with C = N b²/(K E) and a = A_st/b_st
+/// (Rust solves it by Newton in `covers::skin_for_buckling_m`).
+///
+/// With t = x − a/3 the cubic is depressed to x³ + p x + q = 0, p = −a²/3, q = 2a³/27 − C.
+/// * C ≥ 4a³/27 (one real root, discriminant ≥ 0): Cardano, x = w + a²/(9w) with
+///   w = ∛(C/2 − a³/27 + √(C (C/4 − a³/27))) > 0 (the second cube root written as a²/(9w)
+///   by Vieta, which avoids a cancelling difference of cube roots when a is small).
+/// * 0 < C < 4a³/27 (three real roots): trigonometric form of the largest,
+///   t = (a/3)(2 cos(acos(27C/(2a³) − 1)/3) − 1).
+///
+/// `c` and `a` are Excel expressions (wrapped in parentheses here); `c` must be positive.
+pub fn stiffened_skin_root(c: &str, a: &str) -> String {
+    let (c, a) = (format!("({c})"), format!("({a})"));
+    let w = format!("({c}/2-{a}^3/27+SQRT({c}*({c}/4-{a}^3/27)))^(1/3)");
+    format!("IF({c}>=4*{a}^3/27,{w}+{a}^2/(9*{w})-{a}/3,{a}/3*(2*COS(ACOS(27*{c}/(2*{a}^3)-1)/3)-1))")
+}
+
+/// Excel form of rounding a thickness `t` (an expression, in the unit of `gauges`) up to the
+/// smallest standard gauge ≥ t·(1 − 1e-12) of the named range `gauges` (as
+/// `gauges::round_up_to_gauge`); above the largest gauge the thickness stays unrounded.
+/// COUNTIF counts the gauges below the threshold; SMALL takes the next one.
+pub fn round_up_to_gauge(t: &str, gauges: &str) -> String {
+    let below = format!("COUNTIF({gauges},\"<\"&(({t})*(1-1E-12)))");
+    format!("IF({below}>=COUNT({gauges}),{t},SMALL({gauges},{below}+1))")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn references() {
+        let t = TableLayout::new("V-n", 2, 1, 4, &["v", "n"]);
+        assert_eq!(t.cell("n", 0).unwrap(), "C4");
+        assert_eq!(t.qualified("v", 3).unwrap(), "'V-n'!B7");
+        assert_eq!(t.column_range("n").unwrap(), "'V-n'!$C$4:$C$7");
+        let s = TableLayout::new("Sizing", 0, 0, 5, &["y", "t"]);
+        assert_eq!(expand("{V-n!n@+1}*{t}+{t@=0}+{y@all}", 1, &s, &[&t]).unwrap(), "'V-n'!C6*B3+B2+$A$2:$A$6");
+        assert!(expand("{nope}", 0, &s, &[]).is_err());
+        assert!(expand("{t@+9}", 0, &s, &[]).is_err());
+        assert!(expand("{t", 0, &s, &[]).is_err());
+    }
+
+    /// The closed form evaluated in Rust agrees with Newton for both discriminant signs.
+    #[test]
+    fn cubic_branches() {
+        for (c, a) in [(1e-9, 0.0), (1e-9, 4e-4), (1e-12, 4e-3), (2e-9, 1e-3), (1e-15, 1e-3)] {
+            let f = |t: f64| t * t * (t + a) - c;
+            let t = if c >= 4.0 * a * a * a / 27.0 {
+                let w = (c / 2.0 - a.powi(3) / 27.0 + (c * (c / 4.0 - a.powi(3) / 27.0)).sqrt()).cbrt();
+                w + a * a / (9.0 * w) - a / 3.0
+            } else {
+                a / 3.0 * (2.0 * ((27.0 * c / (2.0 * a.powi(3)) - 1.0).acos() / 3.0).cos() - 1.0)
+            };
+            assert!(f(t).abs() <= 1e-12 * c, "c {c} a {a} t {t} f {}", f(t));
+        }
+    }
+}

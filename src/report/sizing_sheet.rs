@@ -1,0 +1,703 @@
+//! The live-formula sheets of a standard workbook: `Sizing`, `Margins` and `Mass`.
+//!
+//! # The formula scheme
+//!
+//! Each `Sizing` row is one station. Its inputs are links (green) to the cells they come from:
+//! `y`, `chord`, `h_front`, `h_rear` to the Inputs Stations table; `M_max`, `M_min` and their
+//! cases to `Envelope`; and, for each spar web, the V and T of the case that gives the web its
+//! design |q| (a max over cases) to that case's row of `Loads`. Every other cell is a formula
+//! over those links and the defined names of the Inputs sheet (`E_skin`, `Fcy_skin`,
+//! `stringer_pitch`, `smeared_stringer`, `gauges_skin`, …), written with the value wingbox
+//! computed in Rust as its cached result:
+//!
+//! | cells | formula (DESIGN §5) | Rust |
+//! |---|---|---|
+//! | `box_width`, `depth` | (rear_spar − front_spar)·c, (h_f + h_r)/2 | `BoxLayout::box_width_m` |
+//! | `N_upper`, `N_lower` | max(±M, 0)/(b h) | `covers::end_load_npm` |
+//! | `q_front`, `q_rear` | abs(V h²/(h_f²+h_r²)/h ± T/(2 b h)) | `webs::web_shear_flows_npm` |
+//! | `*_compression`, `*_tension`, `*_yield_limit` | max(N/F − A_st/b_st, 0) | `covers::skin_for_stress_m` |
+//! | `*_buckling` (covers) | positive root of t³ + a t² − N b²/(K E) = 0, closed form | `covers::skin_for_buckling_m` (Newton) |
+//! | `web_*_buckling`, `web_*_strength` | (q d²/(K E))^(1/3), q/Fsu | `webs::web_for_buckling_m` … |
+//! | `I_cover`, `F_crush` | 2 b t_e (h/2)², M² s h t_e b/(2 E I²) with M = max(abs(M_max), abs(M_min)) | `ribs::crushing_load_n` |
+//! | `rib_buckling`, `rib_crushing` | (F h²/(K E b))^(1/3), F/(b Fcy) | `ribs::rib_for_buckling_m` … |
+//! | `*_required`, `t_*` | MAX of the criteria; rounded up with COUNTIF/SMALL over the gauge list | `ComponentResult::from_requirements` |
+//! | `*_governing`, `*_case` | the first criterion equal to the maximum, and its case | same |
+//!
+//! `Margins` computes MS = allowable/applied − 1 of every criterion from the `Sizing` cells
+//! (and from the as-designed thicknesses, linked to Inputs), `""` where nothing is applied;
+//! `Mass` computes ρ t b per unit span and integrates it with the trapezoid rule (SUMPRODUCT).
+
+use std::collections::HashSet;
+
+use rust_xlsxwriter::{ConditionalFormatFormula, Format, Worksheet, XlsxError};
+
+use crate::methods::standard::StandardResult;
+use crate::model::Aircraft;
+use crate::report::formulas::{round_up_to_gauge, stiffened_skin_root, write_formula_table, Cached, Spec, TableLayout};
+use crate::report::sheet::{col_letter, write_cells, Column, NumberFormat as F, Value};
+use crate::sizing::{ComponentResult, Criterion};
+
+/// The sized components: (key, name).
+pub const COMPONENTS: [(&str, &str); 5] = [
+    ("skin_upper", "upper cover skin"),
+    ("skin_lower", "lower cover skin"),
+    ("web_front", "front spar web"),
+    ("web_rear", "rear spar web"),
+    ("rib", "rib web"),
+];
+
+/// What the sheets need.
+pub struct Context<'a> {
+    /// The aircraft.
+    pub ac: &'a Aircraft,
+    /// The standard result.
+    pub r: &'a StandardResult,
+    /// Case ids.
+    pub ids: &'a [&'a str],
+    /// Inputs Stations table.
+    pub stations: &'a TableLayout,
+    /// Loads table.
+    pub loads: &'a TableLayout,
+    /// Envelope table.
+    pub envelope: &'a TableLayout,
+}
+
+/// Where the sheets put their tables.
+#[derive(Debug, Clone)]
+pub struct SizingLayouts {
+    /// The Sizing table.
+    pub sizing: TableLayout,
+    /// The Margins table.
+    pub margins: TableLayout,
+    /// The Mass per-span table.
+    pub mass: TableLayout,
+    /// Mass totals: (key, 0-based sheet row of the value in column B, value [kg]).
+    pub mass_totals: Vec<(&'static str, u32, f64)>,
+    design: HashSet<String>,
+}
+
+impl SizingLayouts {
+    /// Whether the as-designed thickness `t_key` (e.g. `t_skin_upper`) is given anywhere.
+    pub fn has_design(&self, t_key: &str) -> bool {
+        self.design.contains(t_key)
+    }
+}
+
+/// Short column key of a criterion.
+fn short(c: Criterion) -> &'static str {
+    match c {
+        Criterion::CompressionStrength => "compression",
+        Criterion::SkinBuckling => "buckling",
+        Criterion::TensionStrength => "tension",
+        Criterion::TensionYieldLimit => "yield_limit",
+        Criterion::ShearBuckling => "buckling",
+        Criterion::ShearStrength => "strength",
+        Criterion::RibBuckling => "buckling",
+        Criterion::RibCrushingStrength => "crushing",
+        Criterion::MinimumGauge => "min_gauge",
+    }
+}
+
+const COVER_CRITERIA: [Criterion; 5] = [
+    Criterion::CompressionStrength,
+    Criterion::SkinBuckling,
+    Criterion::TensionStrength,
+    Criterion::TensionYieldLimit,
+    Criterion::MinimumGauge,
+];
+const WEB_CRITERIA: [Criterion; 3] = [Criterion::ShearBuckling, Criterion::ShearStrength, Criterion::MinimumGauge];
+const RIB_CRITERIA: [Criterion; 3] = [Criterion::RibBuckling, Criterion::RibCrushingStrength, Criterion::MinimumGauge];
+
+fn criteria(key: &str) -> &'static [Criterion] {
+    match key {
+        "skin_upper" | "skin_lower" => &COVER_CRITERIA,
+        "web_front" | "web_rear" => &WEB_CRITERIA,
+        _ => &RIB_CRITERIA,
+    }
+}
+
+fn required(comp: &[ComponentResult], s: usize, crit: Criterion) -> f64 {
+    comp[s].checks.iter().find(|c| c.criterion == crit).map_or(0.0, |c| c.required_m)
+}
+
+/// `IF({a}={x1},"n1",IF({a}={x2},"n2",…"last"))`: the first of `keys` equal to `target`.
+fn first_equal(target: &str, keys: &[(String, &str)]) -> String {
+    let mut out = String::new();
+    for (k, name) in &keys[..keys.len() - 1] {
+        out.push_str(&format!("IF({target}={{{k}}},\"{name}\","));
+    }
+    out.push_str(&format!("\"{}\"", keys[keys.len() - 1].1));
+    out.push_str(&")".repeat(keys.len() - 1));
+    out
+}
+
+/// Per-component keys of the columns that feed its criteria.
+struct Sides {
+    /// Compression N column of a cover, tension N column.
+    n: (&'static str, &'static str),
+    /// Case of the compression and of the tension loads (Envelope link columns).
+    cases: (&'static str, &'static str),
+    /// t_e column of a cover.
+    te: &'static str,
+}
+
+fn cover_sides(key: &str) -> Sides {
+    if key == "skin_upper" {
+        Sides { n: ("N_upper", "N_lower"), cases: ("M_max_case", "M_min_case"), te: "t_e_upper" }
+    } else {
+        Sides { n: ("N_lower", "N_upper"), cases: ("M_min_case", "M_max_case"), te: "t_e_lower" }
+    }
+}
+
+/// Write Sizing, Margins and Mass.
+pub fn write(sizing: &mut Worksheet, margins: &mut Worksheet, mass: &mut Worksheet, cx: Context) -> Result<SizingLayouts, XlsxError> {
+    let sz = sizing_table(sizing, &cx)?;
+    let (mg, design) = margins_table(margins, &cx, &sz)?;
+    let (ms, totals) = mass_table(mass, &cx, &sz)?;
+    Ok(SizingLayouts { sizing: sz, margins: mg, mass: ms, mass_totals: totals, design })
+}
+
+fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxError> {
+    let (ac, r) = (cx.ac, cx.r);
+    let n = ac.stations.len();
+    let sz = &r.sizing;
+    let env = &r.loads.envelope;
+    let ids = cx.ids;
+    let sections = &sz.sections;
+    let comps: [&Vec<ComponentResult>; 5] = [&sz.sized.skin_upper, &sz.sized.skin_lower, &sz.sized.web_front, &sz.sized.web_rear, &sz.sized.rib];
+    let case_name = |k: Option<usize>| -> Cached { k.map_or(Cached::Text(String::new()), |k| Cached::Text(ids[k].to_string())) };
+    let load_row = |case: usize, s: usize| case * n + s;
+    let mut specs: Vec<Spec> = Vec::new();
+
+    // --- links
+    let st = |k: &'static str, unit: &str, f: F, note: &str, v: Box<dyn Fn(usize) -> f64>| {
+        Spec::formula(Column::new(k, unit, f, note).link(), format!("{{Inputs!{k}}}"), v)
+    };
+    specs.push(st("y", "m", F::Fixed(4), "Station (link to Inputs)", Box::new(|s| ac.stations[s].y_m)));
+    specs.push(st("chord", "m", F::Fixed(4), "Chord c (link to Inputs)", Box::new(|s| ac.stations[s].chord_m)));
+    specs.push(st("h_front", "m", F::Fixed(4), "Front spar depth h_f (link to Inputs)", Box::new(|s| ac.stations[s].h_front_m)));
+    specs.push(st("h_rear", "m", F::Fixed(4), "Rear spar depth h_r (link to Inputs)", Box::new(|s| ac.stations[s].h_rear_m)));
+    specs.push(Spec::formula(Column::new("M_max", "kN m", F::Grouped(3), "Largest ultimate bending moment over all cases (link to Envelope)").link(), "{Envelope!M_max}", |s| env.m.max[s] * 1e-3));
+    specs.push(Spec::formula(Column::new("M_max_case", "", F::General, "Its case (link to Envelope)").link(), "{Envelope!M_max_case}", |s| Cached::Text(ids[env.m.max_case[s]].into())));
+    specs.push(Spec::formula(Column::new("M_min", "kN m", F::Grouped(3), "Smallest (most negative) ultimate bending moment (link to Envelope)").link(), "{Envelope!M_min}", |s| env.m.min[s] * 1e-3));
+    specs.push(Spec::formula(Column::new("M_min_case", "", F::General, "Its case (link to Envelope)").link(), "{Envelope!M_min_case}", |s| Cached::Text(ids[env.m.min_case[s]].into())));
+    for (side, q) in [("front", &sz.loads.q_front), ("rear", &sz.loads.q_rear)] {
+        let note_v = format!("Ultimate shear of the case that gives the {side} web its design |q| (the largest |q| over all cases, same-case V and T; link to that case's Loads row)");
+        specs.push(Spec::formula_rows(
+            Column::new(&format!("V_{side}"), "kN", F::Grouped(3), &note_v).link(),
+            move |s| format!("{{Loads!V@={}}}", load_row(q[s].1, s)),
+            move |s| r.loads.cases[q[s].1].v_n[s] * 1e-3,
+        ));
+        specs.push(Spec::formula_rows(
+            Column::new(&format!("T_{side}"), "kN m", F::Grouped(3), &format!("Ultimate torque of the same case (link to Loads)")).link(),
+            move |s| format!("{{Loads!T@={}}}", load_row(q[s].1, s)),
+            move |s| r.loads.cases[q[s].1].t_nm[s] * 1e-3,
+        ));
+        specs.push(Spec::formula_rows(
+            Column::new(&format!("{side}_load_case"), "", F::General, "That case (link to Loads)").link(),
+            move |s| format!("{{Loads!case@={}}}", load_row(q[s].1, s)),
+            move |s| Cached::Text(ids[q[s].1].into()),
+        ));
+    }
+
+    // --- section and running loads
+    specs.push(Spec::formula(Column::new("box_width", "m", F::Fixed(4), "Box width b = (rear_spar − front_spar)·c (DESIGN §5)"), "(rear_spar-front_spar)*{chord}", |s| sections[s].width_m));
+    specs.push(Spec::formula(Column::new("depth", "m", F::Fixed(4), "Box depth h = (h_f + h_r)/2 (DESIGN §5)"), "({h_front}+{h_rear})/2", |s| sections[s].depth_m));
+    specs.push(Spec::formula(
+        Column::new("N_upper", "kN/m", F::Grouped(3), "Upper cover compression = lower cover tension, N = max(M_max, 0)/(b h): the two covers carry the moment as a couple (Megson §16; reference §4.1), ultimate"),
+        "MAX({M_max},0)/({box_width}*{depth})",
+        |s| sz.loads.upper[s].compression_npm * 1e-3,
+    ));
+    specs.push(Spec::formula(
+        Column::new("N_lower", "kN/m", F::Grouped(3), "Lower cover compression = upper cover tension, N = max(−M_min, 0)/(b h), ultimate"),
+        "MAX(-{M_min},0)/({box_width}*{depth})",
+        |s| sz.loads.lower[s].compression_npm * 1e-3,
+    ));
+    specs.push(Spec::formula(
+        Column::new("q_front", "kN/m", F::Grouped(3), "Front web design shear flow |q_f| = |V h_f²/(h_f²+h_r²)/h_f + T/(2A)|, A = b h: shear shared ∝ h², Bredt–Batho torsion flow q = T/(2A) (Megson eq 18.1; DESIGN §5), of the case in front_load_case"),
+        "ABS({V_front}*{h_front}^2/({h_front}^2+{h_rear}^2)/{h_front}+{T_front}/(2*{box_width}*{depth}))",
+        |s| sz.loads.q_front[s].0 * 1e-3,
+    ));
+    specs.push(Spec::formula(
+        Column::new("q_rear", "kN/m", F::Grouped(3), "Rear web design shear flow |q_r| = |V h_r²/(h_f²+h_r²)/h_r − T/(2A)| (Bredt–Batho, Megson eq 18.1), of the case in rear_load_case"),
+        "ABS({V_rear}*{h_rear}^2/({h_front}^2+{h_rear}^2)/{h_rear}-{T_rear}/(2*{box_width}*{depth}))",
+        |s| sz.loads.q_rear[s].0 * 1e-3,
+    ));
+
+    // --- components
+    for (ci, (key, name)) in COMPONENTS.iter().enumerate() {
+        let comp = comps[ci];
+        let crits = criteria(key);
+        let mut crit_keys: Vec<(String, &str)> = Vec::new();
+        match *key {
+            "skin_upper" | "skin_lower" => {
+                let sd = cover_sides(key);
+                let (nc, nt) = sd.n;
+                for &crit in crits {
+                    let k = format!("{key}_{}", short(crit));
+                    let (note, template) = match crit {
+                        Criterion::CompressionStrength => (
+                            format!("{name} needed for compression strength: N/t_e ≤ Fcy → t = max(N/Fcy − A_st/b_st, 0), ultimate (DESIGN §5)"),
+                            format!("MAX({{{nc}}}*1000/Fcy_skin-smeared_stringer,0)*1000"),
+                        ),
+                        Criterion::SkinBuckling => (
+                            format!("{name} needed against skin buckling between stringers: N/t_e ≤ K E (t/b_st)², i.e. the positive root of K E t² (t + a)/b² = N, a = A_st/b_st (Bruhn C5; DESIGN §5). Closed form of t³ + a t² − N b²/(K E) = 0: Cardano when N b²/(K E) ≥ 4a³/27, else the trigonometric form (wingbox solves it by Newton)"),
+                            format!("IF({{{nc}}}<=0,0,1000*{})", stiffened_skin_root(&format!("{{{nc}}}*1000*stringer_pitch^2/(k_skin*E_skin)"), "smeared_stringer")),
+                        ),
+                        Criterion::TensionStrength => (
+                            format!("{name} needed for tension strength: N/t_e ≤ Ftu at ultimate load → t = max(N/Ftu − A_st/b_st, 0)"),
+                            format!("MAX({{{nt}}}*1000/Ftu_skin-smeared_stringer,0)*1000"),
+                        ),
+                        Criterion::TensionYieldLimit => (
+                            format!("{name} needed for tension yield at limit load (14 CFR 25.305(a)): N/(SF t_e) ≤ Fty → t = max(N/SF/Fty − A_st/b_st, 0)"),
+                            format!("MAX({{{nt}}}*1000/safety_factor/Fty_skin-smeared_stringer,0)*1000"),
+                        ),
+                        _ => (format!("Minimum skin gauge"), "min_gauge_skin*1000".to_string()),
+                    };
+                    specs.push(Spec::formula(Column::new(&k, "mm", F::Fixed(3), &note), template, move |s| required(comp, s, crit) * 1e3));
+                    crit_keys.push((k, crit.name()));
+                }
+            }
+            "web_front" | "web_rear" => {
+                let side = if *key == "web_front" { "front" } else { "rear" };
+                let d = format!("d_{side}");
+                let (d_template, pitch) = match ac.stiffening.web_stiffener_pitch_m {
+                    Some(_) => (format!("MIN({{h_{side}}},web_stiffener_pitch)"), ac.stiffening.web_stiffener_pitch_m),
+                    None => (format!("{{h_{side}}}"), None),
+                };
+                specs.push(Spec::formula(
+                    Column::new(&d, "m", F::Fixed(4), "Web buckling panel width d = min(h, web_stiffener_pitch) (DESIGN §5)"),
+                    d_template,
+                    move |s| crate::sizing::webs::WebPanel::panel_width(if side == "front" { sections[s].h_front_m } else { sections[s].h_rear_m }, pitch),
+                ));
+                for &crit in crits {
+                    let k = format!("{key}_{}", short(crit));
+                    let (note, template) = match crit {
+                        Criterion::ShearBuckling => (
+                            format!("{name} needed against shear buckling: τ = q/t ≤ K E (t/d)² → t = (|q| d²/(K E))^(1/3) (NACA TN 3781; DESIGN §5)"),
+                            format!("({{q_{side}}}*1000*{{{d}}}^2/(k_web*E_spar))^(1/3)*1000"),
+                        ),
+                        Criterion::ShearStrength => (format!("{name} needed for shear strength: q/t ≤ Fsu → t = |q|/Fsu"), format!("{{q_{side}}}*1000/Fsu_spar*1000")),
+                        _ => ("Minimum web gauge".to_string(), "min_gauge_web*1000".to_string()),
+                    };
+                    specs.push(Spec::formula(Column::new(&k, "mm", F::Fixed(3), &note), template, move |s| required(comp, s, crit) * 1e3));
+                    crit_keys.push((k, crit.name()));
+                }
+            }
+            _ => {
+                specs.push(Spec::formula(
+                    Column::new("M_abs", "kN m", F::Grouped(3), "Largest |M| over all cases, max(abs(M_max), abs(M_min)): the rib crushing load grows with M²"),
+                    "MAX(ABS({M_max}),ABS({M_min}))",
+                    |s| env.m.abs_max(s).0 * 1e-3,
+                ));
+                specs.push(Spec::formula(Column::new("M_abs_case", "", F::General, "Case of the largest |M|"), "IF(ABS({M_max})>=ABS({M_min}),{M_max_case},{M_min_case})", |s| Cached::Text(ids[env.m.abs_max(s).1].into())));
+                specs.push(Spec::formula(Column::new("t_e_mean", "mm", F::Fixed(3), "Mean equivalent thickness of the two sized covers (t_e_upper + t_e_lower)/2"), "({t_e_upper}+{t_e_lower})/2", |s| {
+                    0.5 * (covers_te(cx, comps[0][s].thickness_m) + covers_te(cx, comps[1][s].thickness_m)) * 1e3
+                }));
+                specs.push(Spec::formula(Column::new("I_cover", "m4", F::Scientific, "Second moment of the two covers about the box mid-plane, I = 2 b t_e (h/2)² (thin covers; DESIGN §5)"), "2*{box_width}*{t_e_mean}/1000*({depth}/2)^2", |s| {
+                    let te = 0.5 * (covers_te(cx, comps[0][s].thickness_m) + covers_te(cx, comps[1][s].thickness_m));
+                    crate::sizing::ribs::cover_second_moment_m4(sections[s].width_m, te, sections[s].depth_m)
+                }));
+                specs.push(Spec::formula(
+                    Column::new("F_crush", "kN", F::Grouped(3), "Rib crushing load F = M² s h t_e b/(2 E I²): cover end load N = M (h/2) t_e/I times its curvature M/(E I), over one rib pitch s and the box width b (Niu, Airframe Structural Design §5; reference §4.6); E of the cover skin"),
+                    "({M_abs}*1000)^2*rib_pitch*{depth}*{t_e_mean}/1000*{box_width}/(2*E_skin*{I_cover}^2)/1000",
+                    |s| sz.loads.f_crush[s].0 * 1e-3,
+                ));
+                for &crit in crits {
+                    let k = format!("{key}_{}", short(crit));
+                    let (note, template) = match crit {
+                        Criterion::RibBuckling => (
+                            "Rib needed against buckling under the crushing load: F/(t b) ≤ K E (t/h)² → t = (F h²/(K E b))^(1/3) (DESIGN §5)".to_string(),
+                            "({F_crush}*1000*{depth}^2/(k_rib*E_rib*{box_width}))^(1/3)*1000".to_string(),
+                        ),
+                        Criterion::RibCrushingStrength => ("Rib needed for compressive strength: F/(t b) ≤ Fcy → t = F/(b Fcy)".to_string(), "{F_crush}*1000/({box_width}*Fcy_rib)*1000".to_string()),
+                        _ => ("Minimum rib gauge".to_string(), "min_gauge_rib*1000".to_string()),
+                    };
+                    specs.push(Spec::formula(Column::new(&k, "mm", F::Fixed(3), &note), template, move |s| required(comp, s, crit) * 1e3));
+                    crit_keys.push((k, crit.name()));
+                }
+            }
+        }
+        let req_key = format!("{key}_required");
+        let (first, last) = (&crit_keys[0].0, &crit_keys[crit_keys.len() - 1].0);
+        specs.push(Spec::formula(
+            Column::new(&req_key, "mm", F::Fixed(3), &format!("Largest requirement of the {name}: MAX of the criteria (the governing one is highlighted)")),
+            format!("MAX({{{first}}}:{{{last}}})"),
+            move |s| comp[s].required_m * 1e3,
+        ));
+        let gauges = match *key {
+            "skin_upper" | "skin_lower" => ("gauges_skin", &ac.gauges.skin_m),
+            "web_front" | "web_rear" => ("gauges_web", &ac.gauges.web_m),
+            _ => ("gauges_rib", &ac.gauges.rib_m),
+        };
+        let (t_template, t_note) = if gauges.1.is_empty() {
+            (format!("{{{req_key}}}"), format!("Sized {name} thickness = the largest requirement (no standard gauges given)"))
+        } else {
+            (
+                format!("1000*{}", round_up_to_gauge(&format!("{{{req_key}}}/1000"), gauges.0)),
+                format!("Sized {name} thickness: the largest requirement rounded up to the next standard gauge of {} (COUNTIF/SMALL, 1e-12 relative tolerance; kept unrounded above the largest gauge)", gauges.0),
+            )
+        };
+        specs.push(Spec::formula(Column::new(&format!("t_{key}"), "mm", F::Fixed(3), &t_note), t_template, move |s| comp[s].thickness_m * 1e3));
+        let gov = format!("{key}_governing");
+        specs.push(Spec::formula(
+            Column::new(&gov, "", F::General, &format!("Criterion that requires the most {name} (the first of equal ones)")),
+            first_equal(&format!("{{{req_key}}}"), &crit_keys),
+            move |s| Cached::Text(comp[s].governing.name().into()),
+        ));
+        let case_template = match *key {
+            "skin_upper" | "skin_lower" => {
+                let sd = cover_sides(key);
+                format!("IF(OR({{{gov}}}=\"compression strength\",{{{gov}}}=\"skin buckling\"),{{{}}},IF({{{gov}}}=\"minimum gauge\",\"\",{{{}}}))", sd.cases.0, sd.cases.1)
+            }
+            "web_front" => format!("IF({{{gov}}}=\"minimum gauge\",\"\",{{front_load_case}})"),
+            "web_rear" => format!("IF({{{gov}}}=\"minimum gauge\",\"\",{{rear_load_case}})"),
+            _ => format!("IF({{{gov}}}=\"minimum gauge\",\"\",{{M_abs_case}})"),
+        };
+        specs.push(Spec::formula(Column::new(&format!("{key}_case"), "", F::General, "Load case of the governing criterion (empty for the minimum gauge)"), case_template, move |s| case_name(comp[s].governing_case)));
+        if let "skin_upper" | "skin_lower" = *key {
+            let te = cover_sides(key).te;
+            specs.push(Spec::formula(
+                Column::new(te, "mm", F::Fixed(3), &format!("Equivalent thickness of the sized {name} with its smeared stringers, t_e = t_s + A_st/b_st (DESIGN §5)")),
+                format!("{{t_{key}}}+smeared_stringer*1000"),
+                move |s| covers_te(cx, comp[s].thickness_m) * 1e3,
+            ));
+        }
+    }
+
+    let sz_layout = write_formula_table(ws, "Sizing", 0, 0, &specs, n, &[cx.stations, cx.envelope, cx.loads])?;
+    ws.set_freeze_panes(1, 1)?;
+    ws.autofilter(0, 0, sz_layout.row(n.max(1) - 1), specs.len() as u16 - 1)?;
+    // highlight the governing criterion of each component
+    let hi = Format::new().set_bold().set_background_color("#C6EFCE").set_font_color("#006100");
+    for (key, _) in COMPONENTS {
+        let crits = criteria(key);
+        let first = sz_layout.col(&format!("{key}_{}", short(crits[0]))).unwrap_or(0);
+        let last = sz_layout.col(&format!("{key}_{}", short(crits[crits.len() - 1]))).unwrap_or(0);
+        let req = col_letter(sz_layout.col(&format!("{key}_required")).unwrap_or(0) as usize);
+        let r0 = sz_layout.row(0);
+        let rule = format!("={}{}=${req}{}", col_letter(first as usize), r0 + 1, r0 + 1);
+        let cf = ConditionalFormatFormula::new().set_rule(rule.as_str()).set_format(&hi);
+        ws.add_conditional_format(r0, first, sz_layout.row(n.max(1) - 1), last, &cf)?;
+    }
+    Ok(sz_layout)
+}
+
+/// t_e = t + A_st/b_st of a cover [m].
+fn covers_te(cx: &Context, t_m: f64) -> f64 {
+    t_m + cx.ac.stiffening.stringer_area_m2 / cx.ac.stiffening.stringer_pitch_m
+}
+
+/// The MS template of a criterion: `t` the thickness expression [mm], `te` the equivalent
+/// thickness [m] (covers), `f` the rib crushing load expression [kN].
+fn margin_template(key: &str, crit: Criterion, t: &str, te: &str, f: &str) -> String {
+    let side = if key == "web_front" { "front" } else { "rear" };
+    let nsd = if key.starts_with("skin") { cover_sides(key).n } else { ("", "") };
+    let (nc, nt) = (format!("{{Sizing!{}}}", nsd.0), format!("{{Sizing!{}}}", nsd.1));
+    let (q, d) = (format!("{{Sizing!q_{side}}}"), format!("{{Sizing!d_{side}}}"));
+    match crit {
+        Criterion::CompressionStrength => format!("IF({nc}>0,Fcy_skin/({nc}*1000/({te}))-1,\"\")"),
+        Criterion::SkinBuckling => format!("IF({nc}>0,k_skin*E_skin*({t}/1000/stringer_pitch)^2/({nc}*1000/({te}))-1,\"\")"),
+        Criterion::TensionStrength => format!("IF({nt}>0,Ftu_skin/({nt}*1000/({te}))-1,\"\")"),
+        Criterion::TensionYieldLimit => format!("IF({nt}>0,Fty_skin/({nt}*1000/({te})/safety_factor)-1,\"\")"),
+        Criterion::ShearBuckling => format!("IF({q}>0,k_web*E_spar*({t}/1000/{d})^2/({q}*1000/({t}/1000))-1,\"\")"),
+        Criterion::ShearStrength => format!("IF({q}>0,Fsu_spar/({q}*1000/({t}/1000))-1,\"\")"),
+        Criterion::RibBuckling => format!("IF({f}>0,k_rib*E_rib*({t}/1000/{{Sizing!depth}})^2/({f}*1000/({t}/1000*{{Sizing!box_width}}))-1,\"\")"),
+        Criterion::RibCrushingStrength => format!("IF({f}>0,Fcy_rib/({f}*1000/({t}/1000*{{Sizing!box_width}}))-1,\"\")"),
+        Criterion::MinimumGauge => "\"\"".into(),
+    }
+}
+
+fn margin_note(name: &str, crit: Criterion, what: &str) -> String {
+    let formula = match crit {
+        Criterion::CompressionStrength => "Fcy/(N/t_e) − 1",
+        Criterion::SkinBuckling => "K E (t/b_st)²/(N/t_e) − 1",
+        Criterion::TensionStrength => "Ftu/(N/t_e) − 1",
+        Criterion::TensionYieldLimit => "Fty/(N/(SF t_e)) − 1 (limit load)",
+        Criterion::ShearBuckling => "K E (t/d)²/(q/t) − 1",
+        Criterion::ShearStrength => "Fsu/(q/t) − 1",
+        Criterion::RibBuckling => "K E (t/h)²/(F/(t b)) − 1",
+        Criterion::RibCrushingStrength => "Fcy/(F/(t b)) − 1",
+        Criterion::MinimumGauge => "",
+    };
+    format!("Margin of safety of the {what} {name} against {}: MS = allowable/applied − 1 = {formula} (Bruhn A1.6); empty where nothing is applied; red < 0, amber < 0.1", crit.name())
+}
+
+fn margins_table(ws: &mut Worksheet, cx: &Context, sz: &TableLayout) -> Result<(TableLayout, HashSet<String>), XlsxError> {
+    let (ac, r) = (cx.ac, cx.r);
+    let n = ac.stations.len();
+    let ids = cx.ids;
+    let s = &r.sizing;
+    let comps: [&Vec<ComponentResult>; 5] = [&s.sized.skin_upper, &s.sized.skin_lower, &s.sized.web_front, &s.sized.web_rear, &s.sized.rib];
+    let design = s.design.iter();
+    let mut specs: Vec<Spec> = vec![Spec::formula(Column::new("y", "m", F::Fixed(4), "Station (link to Sizing)").link(), "{Sizing!y}", |s| ac.stations[s].y_m)];
+    let mut ms_cols: Vec<String> = Vec::new();
+    let case_of = move |key: &str, crit_template: String| -> String {
+        match key {
+            "skin_upper" | "skin_lower" => {
+                let c = cover_sides(key).cases;
+                format!("IF({crit_template}=\"\",\"\",IF(OR({crit_template}=\"compression strength\",{crit_template}=\"skin buckling\"),{{Sizing!{}}},{{Sizing!{}}}))", c.0, c.1)
+            }
+            "web_front" => format!("IF({crit_template}=\"\",\"\",{{Sizing!front_load_case}})"),
+            "web_rear" => format!("IF({crit_template}=\"\",\"\",{{Sizing!rear_load_case}})"),
+            _ => format!("IF({crit_template}=\"\",\"\",{{Sizing!M_abs_case}})"),
+        }
+    };
+    let mut design_keys = HashSet::new();
+    for (ci, (key, name)) in COMPONENTS.iter().enumerate() {
+        let comp = comps[ci];
+        let crits: Vec<Criterion> = criteria(key).iter().copied().filter(|c| *c != Criterion::MinimumGauge).collect();
+        let (t, te) = (format!("{{Sizing!t_{key}}}"), if key.starts_with("skin") { format!("{{Sizing!{}}}/1000", cover_sides(key).te) } else { String::new() });
+        let mut keys: Vec<(String, &str)> = Vec::new();
+        for &crit in &crits {
+            let k = format!("MS_{key}_{}", short(crit));
+            specs.push(Spec::formula(Column::new(&k, "-", F::Fixed(3), &margin_note(name, crit, "sized")), margin_template(key, crit, &t, &te, "{Sizing!F_crush}"), move |s| {
+                Cached::from(comp[s].checks.iter().find(|c| c.criterion == crit).and_then(|c| c.margin))
+            }));
+            ms_cols.push(k.clone());
+            keys.push((k, crit.name()));
+        }
+        push_min_columns(&mut specs, &mut ms_cols, key, name, "", &keys, &case_of, move |s| comp[s].min_margin().map(|m| (m.0, m.1, m.2.map(|k| ids[k].to_string()))));
+
+        let dcomp = design[ci].1;
+        if dcomp.iter().any(Option::is_some) {
+            let t_key = format!("t_{key}");
+            design_keys.insert(t_key.clone());
+            let dkey = format!("t_design_{key}");
+            specs.push(Spec::formula_rows(
+                Column::new(&dkey, "mm", F::Fixed(3), &format!("As-designed {name} thickness (link to Inputs Stations {t_key})")).link(),
+                move |s| if dcomp[s].is_some() { format!("{{Inputs!{t_key}}}") } else { "\"\"".into() },
+                move |s| Cached::from(design_thickness(ac, key, s).map(|t| t * 1e3)),
+            ));
+            let mut f_template = String::from("{Sizing!F_crush}");
+            if *key == "rib" {
+                let tu = |s: usize| if ac.stations[s].design.t_skin_upper_m.is_some() { "{Inputs!t_skin_upper}" } else { "{Sizing!t_skin_upper}" };
+                let tl = |s: usize| if ac.stations[s].design.t_skin_lower_m.is_some() { "{Inputs!t_skin_lower}" } else { "{Sizing!t_skin_lower}" };
+                specs.push(Spec::formula_rows(
+                    Column::new("t_e_mean_design", "mm", F::Fixed(3), "Mean equivalent thickness of the as-designed covers (the sized ones where not given), (t_e,upper + t_e,lower)/2"),
+                    move |s| if dcomp[s].is_some() { format!("(({}+smeared_stringer*1000)+({}+smeared_stringer*1000))/2", tu(s), tl(s)) } else { "\"\"".into() },
+                    move |s| Cached::from(dcomp[s].as_ref().map(|_| design_te_mean(cx, s) * 1e3)),
+                ));
+                specs.push(Spec::formula_rows(
+                    Column::new("F_crush_design", "kN", F::Grouped(3), "Rib crushing load with the as-designed covers, F = M² s h t_e b/(2 E I²), I = 2 b t_e (h/2)² (Niu; reference §4.6)"),
+                    move |s| {
+                        if dcomp[s].is_some() {
+                            "({Sizing!M_abs}*1000)^2*rib_pitch*{Sizing!depth}*{t_e_mean_design}/1000*{Sizing!box_width}/(2*E_skin*(2*{Sizing!box_width}*{t_e_mean_design}/1000*({Sizing!depth}/2)^2)^2)/1000".into()
+                        } else {
+                            "\"\"".into()
+                        }
+                    },
+                    move |s| {
+                        Cached::from(dcomp[s].as_ref().map(|_| {
+                            let sec = &r.sizing.sections[s];
+                            crate::sizing::ribs::crushing_load_n(r.loads.envelope.m.abs_max(s).0, ac.stiffening.rib_pitch_m, sec.depth_m, design_te_mean(cx, s), sec.width_m, ac.materials.skin.e_pa) * 1e-3
+                        }))
+                    },
+                ));
+                f_template = "{F_crush_design}".into();
+            }
+            let td = format!("{{{dkey}}}");
+            let ted = format!("({{{dkey}}}/1000+smeared_stringer)");
+            let mut keys: Vec<(String, &str)> = Vec::new();
+            for &crit in &crits {
+                let k = format!("MS_design_{key}_{}", short(crit));
+                let template = margin_template(key, crit, &td, &ted, &f_template);
+                specs.push(Spec::formula_rows(
+                    Column::new(&k, "-", F::Fixed(3), &margin_note(name, crit, "as-designed")),
+                    move |s| if dcomp[s].is_some() { template.clone() } else { "\"\"".into() },
+                    move |s| Cached::from(dcomp[s].as_ref().and_then(|v| v.iter().find(|c| c.criterion == crit)).and_then(|c| c.margin)),
+                ));
+                ms_cols.push(k.clone());
+                keys.push((k, crit.name()));
+            }
+            push_min_columns(&mut specs, &mut ms_cols, key, name, "design_", &keys, &case_of, move |s| {
+                dcomp[s].as_ref().and_then(|v| crate::sizing::component::min_margin(v)).map(|m| (m.0, m.1, m.2.map(|k| ids[k].to_string())))
+            });
+        }
+    }
+    let layout = write_formula_table(ws, "Margins", 0, 0, &specs, n, &[sz, cx.stations])?;
+    ws.set_freeze_panes(1, 1)?;
+    ws.autofilter(0, 0, layout.row(n.max(1) - 1), specs.len() as u16 - 1)?;
+    let red = Format::new().set_background_color("#FFC7CE").set_font_color("#9C0006").set_bold();
+    let amber = Format::new().set_background_color("#FFEB9C").set_font_color("#9C5700");
+    let (r0, r1) = (layout.row(0), layout.row(n.max(1) - 1));
+    for k in &ms_cols {
+        let c = layout.col(k).unwrap_or(0);
+        let cell = format!("{}{}", col_letter(c as usize), r0 + 1);
+        let neg = ConditionalFormatFormula::new().set_rule(format!("=AND(ISNUMBER({cell}),{cell}<0)").as_str()).set_format(&red).set_stop_if_true(true);
+        let low = ConditionalFormatFormula::new().set_rule(format!("=AND(ISNUMBER({cell}),{cell}<0.1)").as_str()).set_format(&amber);
+        ws.add_conditional_format(r0, c, r1, c, &neg)?;
+        ws.add_conditional_format(r0, c, r1, c, &low)?;
+    }
+    Ok((layout, design_keys))
+}
+
+type MinFn<'a> = Box<dyn Fn(usize) -> Option<(f64, Criterion, Option<String>)> + 'a>;
+
+/// `MS_{prefix}min_{key}`, its criterion and case.
+#[allow(clippy::too_many_arguments)]
+fn push_min_columns<'a>(
+    specs: &mut Vec<Spec<'a>>,
+    ms_cols: &mut Vec<String>,
+    key: &str,
+    name: &str,
+    prefix: &str,
+    keys: &[(String, &'a str)],
+    case_of: &impl Fn(&str, String) -> String,
+    min: impl Fn(usize) -> Option<(f64, Criterion, Option<String>)> + 'a,
+) {
+    let min: std::rc::Rc<MinFn<'a>> = std::rc::Rc::new(Box::new(min));
+    let what = if prefix.is_empty() { "sized" } else { "as-designed" };
+    let mk = format!("MS_{prefix}min_{key}");
+    let (first, last) = (&keys[0].0, &keys[keys.len() - 1].0);
+    let m1 = min.clone();
+    specs.push(Spec::formula(
+        Column::new(&mk, "-", F::Fixed(3), &format!("Smallest margin of the {what} {name} over its criteria (empty when unloaded); red < 0, amber < 0.1")),
+        format!("IF(COUNT({{{first}}}:{{{last}}})=0,\"\",MIN({{{first}}}:{{{last}}}))"),
+        move |s| Cached::from(m1(s).map(|m| m.0)),
+    ));
+    ms_cols.push(mk.clone());
+    let ck = format!("{key}_{prefix}min_criterion");
+    let mut chain = format!("IF({{{mk}}}=\"\",\"\",");
+    chain.push_str(&first_equal(&format!("{{{mk}}}"), keys));
+    chain.push(')');
+    let m2 = min.clone();
+    specs.push(Spec::formula(Column::new(&ck, "", F::General, &format!("Criterion of the smallest margin of the {what} {name}")), chain, move |s| {
+        Cached::Text(m2(s).map(|m| m.1.name().to_string()).unwrap_or_default())
+    }));
+    let m3 = min;
+    specs.push(Spec::formula(
+        Column::new(&format!("{key}_{prefix}min_case"), "", F::General, "Load case of the smallest margin"),
+        case_of(key, format!("{{{ck}}}")),
+        move |s| Cached::Text(m3(s).and_then(|m| m.2).unwrap_or_default()),
+    ));
+}
+
+fn design_thickness(ac: &Aircraft, key: &str, s: usize) -> Option<f64> {
+    let d = &ac.stations[s].design;
+    match key {
+        "skin_upper" => d.t_skin_upper_m,
+        "skin_lower" => d.t_skin_lower_m,
+        "web_front" => d.t_web_front_m,
+        "web_rear" => d.t_web_rear_m,
+        _ => d.t_rib_m,
+    }
+}
+
+/// Mean equivalent thickness of the as-designed covers (sized where not given) [m], as
+/// `sizing::size` checks the as-designed rib.
+fn design_te_mean(cx: &Context, s: usize) -> f64 {
+    let sz = &cx.r.sizing.sized;
+    let d = &cx.ac.stations[s].design;
+    0.5 * (covers_te(cx, d.t_skin_upper_m.unwrap_or(sz.skin_upper[s].thickness_m)) + covers_te(cx, d.t_skin_lower_m.unwrap_or(sz.skin_lower[s].thickness_m)))
+}
+
+#[allow(clippy::type_complexity)]
+fn mass_table(ws: &mut Worksheet, cx: &Context, sz: &TableLayout) -> Result<(TableLayout, Vec<(&'static str, u32, f64)>), XlsxError> {
+    let ac = cx.ac;
+    let m = &cx.r.sizing.mass;
+    let n = ac.stations.len();
+    let specs = vec![
+        Spec::formula(Column::new("y", "m", F::Fixed(4), "Station (link to Sizing)").link(), "{Sizing!y}", |s| ac.stations[s].y_m),
+        Spec::formula(Column::new("upper_skin", "kg/m", F::Fixed(3), "Upper skin per unit span ρ_skin t b (DESIGN §5)"), "rho_skin*{Sizing!t_skin_upper}/1000*{Sizing!box_width}", |s| m.per_span[s].upper_skin),
+        Spec::formula(Column::new("lower_skin", "kg/m", F::Fixed(3), "Lower skin ρ_skin t b"), "rho_skin*{Sizing!t_skin_lower}/1000*{Sizing!box_width}", |s| m.per_span[s].lower_skin),
+        Spec::formula(Column::new("stringers", "kg/m", F::Fixed(3), "Stringers of both covers 2 ρ_stringer (A_st/b_st) b"), "2*rho_stringer*smeared_stringer*{Sizing!box_width}", |s| m.per_span[s].stringers),
+        Spec::formula(Column::new("webs", "kg/m", F::Fixed(3), "Spar webs ρ_spar (t_f h_f + t_r h_r)"), "rho_spar*({Sizing!t_web_front}/1000*{Sizing!h_front}+{Sizing!t_web_rear}/1000*{Sizing!h_rear})", |s| m.per_span[s].webs),
+        Spec::formula(Column::new("ribs", "kg/m", F::Fixed(3), "Ribs smeared over the rib pitch ρ_rib t_rib b h/s"), "rho_rib*{Sizing!t_rib}/1000*{Sizing!box_width}*{Sizing!depth}/rib_pitch", |s| m.per_span[s].ribs),
+        Spec::formula(Column::new("total", "kg/m", F::Fixed(3), "Box mass per unit span, the sum"), "SUM({upper_skin}:{ribs})", |s| m.per_span[s].total()),
+        Spec::formula(Column::new("input_mass", "kg/m", F::Fixed(3), "Wing structure and systems mass per unit span of the Stations sheet (link to Inputs), for comparison").link(), "{Inputs!mass}", |s| ac.stations[s].mass_kg_per_m),
+    ];
+    let layout = write_formula_table(ws, "Mass", 0, 0, &specs, n, &[sz, cx.stations])?;
+    ws.set_freeze_panes(1, 1)?;
+    // trapezoid integrals: Σ (y_i − y_{i−1}) (v_{i−1} + v_i)/2
+    let (a, b) = (layout.row(0) + 1, layout.row(n.saturating_sub(1)) + 1);
+    let sl = |key: &str, lo: u32, hi: u32| -> Result<String, XlsxError> {
+        let l = layout.letters(key)?;
+        Ok(format!("{l}{lo}:{l}{hi}"))
+    };
+    let dy = format!("{}-{}", sl("y", a + 1, b)?, sl("y", a, b - 1)?);
+    let trap = |terms: &[(&str, &str)]| -> Result<String, XlsxError> {
+        let side = |lo: u32, hi: u32| -> Result<String, XlsxError> {
+            let parts: Result<Vec<String>, XlsxError> = terms.iter().map(|(f, k)| Ok(format!("{f}{}", sl(k, lo, hi)?))).collect();
+            Ok(format!("({})", parts?.join("+")))
+        };
+        Ok(format!("SUMPRODUCT({dy},{}+{})/2", side(a, b - 1)?, side(a + 1, b)?))
+    };
+    let row0 = layout.row(n) + 1;
+    let cols = [
+        Column::new("item", "", F::General, "Box mass of the sized thicknesses, integrated over the stations by the trapezoid rule"),
+        Column::new("mass", "kg", F::Grouped(2), "Σ (y_i − y_{i−1})(v_{i−1} + v_i)/2 (SUMPRODUCT)"),
+        Column::new("note", "", F::General, "What is integrated"),
+    ];
+    let cell = |r: u32| format!("B{}", r + 1);
+    let first = row0 + 1;
+    let rows: Vec<(&'static str, &str, String, f64, &str)> = vec![
+        ("upper_cover", "upper cover, half wing [kg]", trap(&[("", "upper_skin"), ("0.5*", "stringers")])?, m.upper_cover_kg, "upper skin + half the stringers"),
+        ("lower_cover", "lower cover, half wing [kg]", trap(&[("", "lower_skin"), ("0.5*", "stringers")])?, m.lower_cover_kg, "lower skin + half the stringers"),
+        ("webs", "webs, half wing [kg]", trap(&[("", "webs")])?, m.webs_kg, "front and rear spar webs"),
+        ("ribs", "ribs, half wing [kg]", trap(&[("", "ribs")])?, m.ribs_kg, "rib webs"),
+        ("half_wing", "box, half wing [kg]", format!("{}+{}+{}+{}", cell(first), cell(first + 1), cell(first + 2), cell(first + 3)), m.half_wing_kg, "sum of the above"),
+        ("wing", "box, both wings [kg]", format!("2*{}", cell(first + 4)), m.wing_kg, "twice the half wing"),
+        ("input_wing", "input wing mass, both wings [kg]", format!("2*{}", trap(&[("", "input_mass")])?), m.input_wing_mass_kg, "2 ∫ Stations mass dy"),
+    ];
+    let cells: Vec<Vec<Value>> = rows.iter().map(|(_, label, f, v, note)| vec![Value::from(*label), Value::Formula(f.clone(), *v), Value::from(*note)]).collect();
+    let mut next = write_cells(ws, row0, 0, &cols, &cells)?;
+    if let Some(dm) = &cx.r.sizing.design_mass {
+        ws.write_string(next, 0, "as-designed box, both wings [kg]")?;
+        ws.write_number_with_format(next, 1, dm.wing_kg, &Format::new().set_num_format("#,##0.00").set_font_color(rust_xlsxwriter::Color::RGB(0x0000CC)))?;
+        ws.write_string(next, 2, "the as-designed thicknesses of the Stations sheet (value)")?;
+        next += 1;
+    }
+    let _ = next;
+    ws.set_column_width(0, 30)?;
+    let totals = rows.iter().enumerate().map(|(i, (k, _, _, v, _))| (*k, first + i as u32, *v)).collect();
+    Ok((layout, totals))
+}
+
+/// The live component summary of the Summary sheet at `row0`; returns the next row.
+pub fn summary_components(ws: &mut Worksheet, row0: u32, ac: &Aircraft, r: &StandardResult, lay: &SizingLayouts) -> Result<u32, XlsxError> {
+    let s = &r.sizing.sized;
+    let comps: [&Vec<ComponentResult>; 5] = [&s.skin_upper, &s.skin_lower, &s.web_front, &s.web_rear, &s.rib];
+    let cols = [
+        Column::new("component", "", F::General, "Sized component"),
+        Column::new("t_min", "mm", F::Fixed(3), "Smallest sized thickness along the span, MIN over Sizing"),
+        Column::new("t_max", "mm", F::Fixed(3), "Largest sized thickness along the span, MAX over Sizing"),
+        Column::new("MS_min", "-", F::Fixed(3), "Smallest margin of safety MS = allowable/applied − 1 over all stations and criteria (MIN over Margins)"),
+        Column::new("criterion", "", F::General, "Criterion of the smallest margin (INDEX/MATCH over Margins)"),
+        Column::new("case", "", F::General, "Load case of the smallest margin"),
+        Column::new("y", "m", F::Fixed(3), "Station of the smallest margin (the first where several are equal)"),
+    ];
+    let (sz, mg) = (&lay.sizing, &lay.margins);
+    let mut cells = Vec::new();
+    for (i, (key, name)) in COMPONENTS.iter().enumerate() {
+        let comp = comps[i];
+        let t_range = sz.column_range(&format!("t_{key}"))?;
+        let ms_range = mg.column_range(&format!("MS_min_{key}"))?;
+        let min = comp.iter().enumerate().filter_map(|(st, x)| x.min_margin().map(|m| (m, st))).min_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+        let ms_cell = format!("D{}", row0 + 2 + i as u32);
+        let at = |col: &str| -> Result<String, XlsxError> { Ok(format!("IF({ms_cell}=\"\",\"\",INDEX({},MATCH({ms_cell},{ms_range},0)))", mg.column_range(col)?)) };
+        let t = comp.iter().map(|x| x.thickness_m * 1e3);
+        cells.push(vec![
+            Value::from(*name),
+            Value::Formula(format!("MIN({t_range})"), t.clone().fold(f64::INFINITY, f64::min)),
+            Value::Formula(format!("MAX({t_range})"), t.fold(f64::NEG_INFINITY, f64::max)),
+            match min {
+                Some(m) => Value::Formula(format!("IF(COUNT({ms_range})=0,\"\",MIN({ms_range}))"), m.0 .0),
+                None => Value::FormulaText(format!("IF(COUNT({ms_range})=0,\"\",MIN({ms_range}))"), String::new()),
+            },
+            Value::FormulaText(at(&format!("{key}_min_criterion"))?, min.map(|m| m.0 .1.name().to_string()).unwrap_or_default()),
+            Value::FormulaText(at(&format!("{key}_min_case"))?, min.and_then(|m| m.0 .2).map(|k| r.cases[k].id.clone()).unwrap_or_default()),
+            match min {
+                Some(m) => Value::Formula(at("y")?, ac.stations[m.1].y_m),
+                None => Value::FormulaText(at("y")?, String::new()),
+            },
+        ]);
+    }
+    let next = write_cells(ws, row0, 0, &cols, &cells)?;
+    let red = Format::new().set_background_color("#FFC7CE").set_font_color("#9C0006").set_bold();
+    let amber = Format::new().set_background_color("#FFEB9C").set_font_color("#9C5700");
+    let cell = format!("D{}", row0 + 2);
+    ws.add_conditional_format(row0 + 1, 3, row0 + 5, 3, &ConditionalFormatFormula::new().set_rule(format!("=AND(ISNUMBER({cell}),{cell}<0)").as_str()).set_format(&red).set_stop_if_true(true))?;
+    ws.add_conditional_format(row0 + 1, 3, row0 + 5, 3, &ConditionalFormatFormula::new().set_rule(format!("=AND(ISNUMBER({cell}),{cell}<0.1)").as_str()).set_format(&amber))?;
+    Ok(next)
+}

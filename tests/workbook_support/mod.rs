@@ -1,0 +1,163 @@
+//! Shared helpers of the workbook tests (`workbook_checks`, `golden`, `workbook_libreoffice`):
+//! write the Baruna workbooks of both methods, read cells back with calamine, and re-evaluate
+//! every formula with IronCalc.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use calamine::{open_workbook_auto, Data, Reader};
+use ironcalc::base::cell::CellValue;
+
+/// The bundled default aircraft, as `wingbox size` is run from the package root.
+pub const BARUNA: &str = "aircraft/baruna.xlsx";
+
+/// Path relative to the package root.
+pub fn root(rel: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+/// Run `wingbox size` on the Baruna workbook (method `standard` or `baruna-thesis`) into
+/// `dir`; returns (workbook, json). Run from the package root so the input name written into
+/// the outputs is `aircraft/baruna.xlsx` whatever the test's working directory.
+pub fn size_baruna(dir: &Path, thesis: bool) -> (PathBuf, PathBuf) {
+    std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).expect("cd to the package root");
+    let stem = if thesis { "baruna-thesis" } else { "baruna-standard" };
+    let (xlsx, json) = (dir.join(format!("{stem}.xlsx")), dir.join(format!("{stem}.json")));
+    let opts = wingbox::commands::size::SizeOptions {
+        input: PathBuf::from(BARUNA),
+        output: Some(xlsx.clone()),
+        json: Some(json.clone()),
+        method: Some(if thesis { wingbox::cli::MethodArg::BarunaThesis } else { wingbox::cli::MethodArg::Standard }),
+        quirks: vec![],
+        cases: None,
+        check_design: false,
+        quiet: true,
+    };
+    let code = wingbox::commands::size::run(opts).expect("wingbox size");
+    assert_eq!(code, 0);
+    (xlsx, json)
+}
+
+/// One cell read back: sheet, 0-based row and column, cached value, formula text ("" if none).
+#[derive(Debug, Clone)]
+pub struct ReadCell {
+    pub sheet: String,
+    pub row: u32,
+    pub col: u32,
+    pub value: Data,
+    pub formula: String,
+}
+
+/// Every non-empty cell and every formula cell of every worksheet.
+pub fn read_cells(path: &Path) -> Vec<ReadCell> {
+    let mut wb = open_workbook_auto(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let names = wb.sheet_names().to_vec();
+    let mut out = Vec::new();
+    for sheet in names {
+        let Ok(values) = wb.worksheet_range(&sheet) else { continue };
+        let formulas = wb.worksheet_formula(&sheet).unwrap_or_default();
+        let mut seen = std::collections::HashSet::new();
+        for (r, c, f) in formulas.used_cells() {
+            let (row, col) = (formulas.start().unwrap().0 + r as u32, formulas.start().unwrap().1 + c as u32);
+            if f.is_empty() {
+                continue;
+            }
+            seen.insert((row, col));
+            let value = values.get_value((row, col)).cloned().unwrap_or(Data::Empty);
+            out.push(ReadCell { sheet: sheet.clone(), row, col, value, formula: f.clone() });
+        }
+        for (r, c, v) in values.used_cells() {
+            let (row, col) = (values.start().unwrap().0 + r as u32, values.start().unwrap().1 + c as u32);
+            if !seen.contains(&(row, col)) {
+                out.push(ReadCell { sheet: sheet.clone(), row, col, value: v.clone(), formula: String::new() });
+            }
+        }
+    }
+    out
+}
+
+/// `Sheet!B12`.
+pub fn cell_ref(sheet: &str, row: u32, col: u32) -> String {
+    format!("{sheet}!{}{}", wingbox::error::column_letters(col as usize), row + 1)
+}
+
+/// What an independent re-evaluation found.
+#[derive(Debug, Default)]
+pub struct Recalc {
+    /// Formula cells compared.
+    pub formulas: usize,
+    /// Of which numbers.
+    pub numbers: usize,
+    /// Largest relative difference of a number, and where.
+    pub max_rel: f64,
+    pub worst: String,
+    /// Cells beyond the tolerance (text).
+    pub failures: Vec<String>,
+}
+
+impl Recalc {
+    pub fn summary(&self, engine: &str) -> String {
+        format!(
+            "{engine}: {} formula cells re-evaluated ({} numbers), largest relative difference {:.3e} at {}, {} beyond tolerance",
+            self.formulas,
+            self.numbers,
+            self.max_rel,
+            if self.worst.is_empty() { "-" } else { &self.worst },
+            self.failures.len()
+        )
+    }
+    /// Compare one cached cell with its recomputed value.
+    pub fn compare(&mut self, at: String, cached: &Data, computed: Computed, rel_tol: f64) {
+        self.formulas += 1;
+        let cached_text = match cached {
+            Data::Empty => Some(String::new()),
+            Data::String(s) => Some(s.clone()),
+            _ => None,
+        };
+        match (cached, &computed) {
+            (Data::Float(a), Computed::Number(b)) => {
+                self.numbers += 1;
+                let rel = wingbox::report::diff::relative_difference(*a, *b);
+                if rel > self.max_rel {
+                    self.max_rel = rel;
+                    self.worst = at.clone();
+                }
+                if rel > rel_tol {
+                    self.failures.push(format!("{at}: cached {a:?}, recomputed {b:?} (relative {rel:.3e})"));
+                }
+            }
+            (Data::Bool(a), Computed::Bool(b)) if a == b => {}
+            (_, Computed::Text(b)) if cached_text.as_deref() == Some(b.as_str()) => {}
+            _ => self.failures.push(format!("{at}: cached {cached:?}, recomputed {computed:?}")),
+        }
+    }
+}
+
+/// A recomputed cell.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Computed {
+    Number(f64),
+    Text(String),
+    Bool(bool),
+}
+
+/// Re-evaluate every formula of `path` with IronCalc and compare with the cached values (read
+/// with calamine, so conditional formatting evaluated at load cannot hide a cell).
+pub fn ironcalc_recalc(path: &Path, rel_tol: f64) -> Recalc {
+    let mut model = ironcalc::import::load_from_xlsx(path.to_str().unwrap(), "en", "UTC", "en").expect("IronCalc loads the workbook");
+    model.evaluate();
+    let names = model.workbook.get_worksheet_names();
+    let mut out = Recalc::default();
+    for c in read_cells(path).into_iter().filter(|c| !c.formula.is_empty()) {
+        let idx = names.iter().position(|n| *n == c.sheet).expect("sheet in IronCalc") as u32;
+        let v = model.get_cell_value_by_index(idx, c.row as i32 + 1, c.col as i32 + 1).expect("cell value");
+        let computed = match v {
+            CellValue::Number(x) => Computed::Number(x),
+            CellValue::String(s) => Computed::Text(s),
+            CellValue::Boolean(b) => Computed::Bool(b),
+            CellValue::None => Computed::Text(String::new()),
+        };
+        out.compare(cell_ref(&c.sheet, c.row, c.col), &c.value, computed, rel_tol);
+    }
+    out
+}
