@@ -3,7 +3,7 @@
 //! (same palette, dashed lines for the legacy sheet, markers for points).
 
 use rust_xlsxwriter::{
-    Chart, ChartFormat, ChartLegendPosition, ChartLine, ChartLineDashType, ChartMarker, ChartMarkerType, ChartSolidFill,
+    Chart, ChartAxisLabelPosition, ChartDataLabel, ChartDataLabelPosition, ChartFormat, ChartLegendPosition, ChartLine, ChartLineDashType, ChartMarker, ChartMarkerType, ChartSolidFill,
     ChartType, Color,
 };
 
@@ -38,12 +38,19 @@ pub struct Series {
     pub style: Style,
     /// Colour (RGB).
     pub color: u32,
+    /// Point labels (e.g. the corner letters of a V-n diagram).
+    pub labels: Vec<String>,
 }
 
 impl Series {
     /// A series `name` of `y` against `x`.
     pub fn new(name: &str, x: Range, y: Range, style: Style, color: u32) -> Series {
-        Series { name: name.to_string(), x, y, style, color }
+        Series { name: name.to_string(), x, y, style, color, labels: Vec::new() }
+    }
+    /// The same series with a label on each point.
+    pub fn labelled(mut self, labels: Vec<String>) -> Series {
+        self.labels = labels;
+        self
     }
 }
 
@@ -97,16 +104,28 @@ pub fn scatter(title: &str, x_name: &str, y_name: &str, series: &[Series], limit
                 m
             }
         };
-        chart
+        let series = chart
             .add_series()
             .set_name(s.name.as_str())
             .set_categories((s.x.0.as_str(), s.x.1, s.x.2, s.x.3, s.x.4))
             .set_values((s.y.0.as_str(), s.y.1, s.y.2, s.y.3, s.y.4))
             .set_format(&mut format)
             .set_marker(&marker);
+        if !s.labels.is_empty() {
+            let labels: Vec<ChartDataLabel> = s
+                .labels
+                .iter()
+                .map(|l| {
+                    let mut d = ChartDataLabel::new();
+                    d.set_value(l.as_str()).set_position(ChartDataLabelPosition::Above);
+                    d
+                })
+                .collect();
+            series.set_custom_data_labels(&labels);
+        }
     }
     chart.title().set_name(title);
-    chart.x_axis().set_name(x_name);
+    chart.x_axis().set_name(x_name).set_label_position(ChartAxisLabelPosition::Low);
     chart.y_axis().set_name(y_name);
     chart.y_axis().set_major_gridlines(true);
     if let Some(v) = limits.y_min {

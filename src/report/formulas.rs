@@ -33,7 +33,7 @@
 
 use rust_xlsxwriter::{Worksheet, XlsxError};
 
-use crate::report::sheet::{col_letter, write_cells, Column, Value};
+use crate::report::sheet::{col_letter, write_cells, Column, Formats, Value};
 
 /// Where a table is on its sheet, for references to its cells by column key.
 #[derive(Debug, Clone, PartialEq)]
@@ -237,6 +237,7 @@ impl<'a> Spec<'a> {
 /// returns its layout (for references from other tables).
 pub fn write_formula_table(
     ws: &mut Worksheet,
+    fm: &Formats,
     sheet: &str,
     row0: u32,
     col0: u16,
@@ -265,7 +266,7 @@ pub fn write_formula_table(
         cells.push(row);
     }
     let columns: Vec<Column> = specs.iter().map(|s| s.column.clone()).collect();
-    write_cells(ws, row0, col0, &columns, &cells)?;
+    write_cells(ws, fm, row0, col0, &columns, &cells)?;
     Ok(layout)
 }
 

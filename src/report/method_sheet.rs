@@ -54,6 +54,7 @@ pub fn method_sheet(ws: &mut Worksheet, fm: &Formats, rows: &[ComparisonRow]) ->
     ws.write_string_with_format(0, 0, "Method comparison: root values of the Baruna-1 thesis sheet and its corrections", &fm.title)?;
     let next = write_comparison(ws, fm, 2, rows)?;
     ws.set_freeze_panes(3, 1)?;
+    crate::report::sheet::print_setup(ws, None, 1, true)?;
     Ok(next)
 }
 
@@ -74,5 +75,5 @@ pub fn thesis_along_span(ws: &mut Worksheet, fm: &Formats, row0: u32, legacy: &L
         Spec::value(Column::new("t_rear", "mm", F::Fixed(3), "D2 t_r (eq 3.9)").input(), |k| rows[k].t_rear_mm.into()),
         Spec::value(Column::new("t_rib", "mm", F::Fixed(3), "D3 Rib Thickness (eq 3.13; I_sp squares a first moment: FINDINGS §5 #10)").input(), |k| rows[k].t_rib_mm.into()),
     ];
-    write_formula_table(ws, "Method", row0 + 1, 0, &specs, rows.len(), &[])
+    write_formula_table(ws, fm, "Method", row0 + 1, 0, &specs, rows.len(), &[])
 }

@@ -186,9 +186,12 @@ impl Column {
     }
 }
 
-/// Shared formats of a workbook.
+/// Shared formats of a workbook, and the column widths already set on each sheet (a column
+/// shared by tables stacked on one sheet takes the widest of them).
 #[derive(Debug, Clone)]
 pub struct Formats {
+    /// Widths set so far: (sheet, column) → width.
+    widths: std::cell::RefCell<std::collections::BTreeMap<(String, u16), f64>>,
     /// Header cells.
     pub header: Format,
     /// Title cells.
@@ -202,6 +205,7 @@ pub struct Formats {
 impl Default for Formats {
     fn default() -> Self {
         Formats {
+            widths: Default::default(),
             header: header_format(Role::Derived),
             title: Format::new().set_bold().set_font_size(13),
             caption: Format::new().set_bold().set_font_size(11),
@@ -261,9 +265,22 @@ pub fn format_cached(v: f64) -> String {
     }
 }
 
+impl Formats {
+    /// Set the width of a column unless an earlier table on the sheet made it wider.
+    pub fn widen(&self, ws: &mut Worksheet, col: u16, width: f64) -> Result<(), XlsxError> {
+        let mut w = self.widths.borrow_mut();
+        let slot = w.entry((ws.name(), col)).or_insert(0.0);
+        if width > *slot {
+            *slot = width;
+            ws.set_column_width(col, width)?;
+        }
+        Ok(())
+    }
+}
+
 /// Write a header row at `row0`: each header with its note and a width that fits `lens`
 /// (the widest data of each column), wrapping long headers over up to three lines.
-pub fn write_headers(ws: &mut Worksheet, row0: u32, col0: u16, columns: &[Column], lens: &[usize]) -> Result<(), XlsxError> {
+pub fn write_headers(ws: &mut Worksheet, fm: &Formats, row0: u32, col0: u16, columns: &[Column], lens: &[usize]) -> Result<(), XlsxError> {
     let mut lines = 1usize;
     for (c, col) in columns.iter().enumerate() {
         let cc = col0 + c as u16;
@@ -273,10 +290,12 @@ pub fn write_headers(ws: &mut Worksheet, row0: u32, col0: u16, columns: &[Column
             ws.insert_note(row0, cc, &Note::new(&col.note).set_author("wingbox").add_author_prefix(false).set_width(380).set_height(height))?;
         }
         let header_len = col.header.chars().count();
-        let data = lens.get(c).copied().unwrap_or(0);
+        // the text of a table's last column runs over the empty cells to its right
+        let spills = c + 1 == columns.len() && col.format == NumberFormat::General && columns.len() > 1;
+        let data = if spills { 10 } else { lens.get(c).copied().unwrap_or(0) };
         let width = (data + 2).max(header_len.div_ceil(3) + 2).max(header_len.min(14) + 1).clamp(8, 48);
         lines = lines.max(header_len.div_ceil(width.saturating_sub(1).max(1)));
-        ws.set_column_width(cc, width as f64)?;
+        fm.widen(ws, cc, width as f64)?;
     }
     ws.set_row_height(row0, 15.0 * lines.min(3) as f64)?;
     Ok(())
@@ -286,22 +305,22 @@ pub fn write_headers(ws: &mut Worksheet, row0: u32, col0: u16, columns: &[Column
 /// Returns the row after the table. Freezing and filters are the caller's choice.
 pub fn write_table(
     ws: &mut Worksheet,
-    _formats: &Formats,
+    formats: &Formats,
     row0: u32,
     columns: &[Column],
     n_rows: usize,
     mut cell: impl FnMut(usize, usize) -> Value,
 ) -> Result<u32, XlsxError> {
     let cells: Vec<Vec<Value>> = (0..n_rows).map(|r| (0..columns.len()).map(|c| cell(r, c)).collect()).collect();
-    write_cells(ws, row0, 0, columns, &cells)
+    write_cells(ws, formats, row0, 0, columns, &cells)
 }
 
 /// Write a header row and the given rows of cells at (`row0`, `col0`); returns the next row.
-pub fn write_cells(ws: &mut Worksheet, row0: u32, col0: u16, columns: &[Column], cells: &[Vec<Value>]) -> Result<u32, XlsxError> {
+pub fn write_cells(ws: &mut Worksheet, fm: &Formats, row0: u32, col0: u16, columns: &[Column], cells: &[Vec<Value>]) -> Result<u32, XlsxError> {
     let lens: Vec<usize> = (0..columns.len())
         .map(|c| cells.iter().map(|row| row.get(c).map_or(0, |v| v.display_len(columns[c].format))).max().unwrap_or(0))
         .collect();
-    write_headers(ws, row0, col0, columns, &lens)?;
+    write_headers(ws, fm, row0, col0, columns, &lens)?;
     let formats: Vec<Format> = columns.iter().map(data_format).collect();
     for (r, row) in cells.iter().enumerate() {
         for (c, v) in row.iter().enumerate() {
@@ -314,4 +333,26 @@ pub fn write_cells(ws: &mut Worksheet, row0: u32, col0: u16, columns: &[Column],
 /// Column letters of a 0-based column (A, B, …, AA).
 pub fn col_letter(col: usize) -> String {
     crate::error::column_letters(col)
+}
+
+/// Print setup of a results sheet: A4 landscape (or portrait), the header rows repeated on every page, the
+/// sheet name in the page header and "page P of N" in the footer, scaled to `pages_wide`
+/// pages across (0 = no width scaling) and as many pages down as needed.
+pub fn print_setup(ws: &mut Worksheet, header_rows: Option<(u32, u32)>, pages_wide: u16, landscape: bool) -> Result<(), XlsxError> {
+    if landscape {
+        ws.set_landscape();
+    } else {
+        ws.set_portrait();
+    }
+    ws.set_paper_size(9);
+    ws.set_margins(0.4, 0.4, 0.6, 0.6, 0.3, 0.3);
+    ws.set_header("&L&A&R&F");
+    ws.set_footer("&Cpage &P of &N");
+    if let Some((first, last)) = header_rows {
+        ws.set_repeat_rows(first, last)?;
+    }
+    if pages_wide > 0 {
+        ws.set_print_fit_to_pages(pages_wide, 0);
+    }
+    Ok(())
 }

@@ -34,7 +34,7 @@ use rust_xlsxwriter::{ConditionalFormatFormula, Format, Worksheet, XlsxError};
 use crate::methods::standard::StandardResult;
 use crate::model::Aircraft;
 use crate::report::formulas::{round_up_to_gauge, stiffened_skin_root, write_formula_table, Cached, Spec, TableLayout};
-use crate::report::sheet::{col_letter, write_cells, Column, NumberFormat as F, Value};
+use crate::report::sheet::{col_letter, print_setup, write_cells, Column, Formats, NumberFormat as F, Value};
 use crate::sizing::{ComponentResult, Criterion};
 
 /// The sized components: (key, name).
@@ -48,6 +48,8 @@ pub const COMPONENTS: [(&str, &str); 5] = [
 
 /// What the sheets need.
 pub struct Context<'a> {
+    /// Shared formats.
+    pub fm: &'a Formats,
     /// The aircraft.
     pub ac: &'a Aircraft,
     /// The standard result.
@@ -365,8 +367,9 @@ fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxErr
         }
     }
 
-    let sz_layout = write_formula_table(ws, "Sizing", 0, 0, &specs, n, &[cx.stations, cx.envelope, cx.loads])?;
+    let sz_layout = write_formula_table(ws, cx.fm, "Sizing", 0, 0, &specs, n, &[cx.stations, cx.envelope, cx.loads])?;
     ws.set_freeze_panes(1, 1)?;
+    print_setup(ws, Some((0, 0)), 4, true)?;
     ws.autofilter(0, 0, sz_layout.row(n.max(1) - 1), specs.len() as u16 - 1)?;
     // highlight the governing criterion of each component
     let hi = Format::new().set_bold().set_background_color("#C6EFCE").set_font_color("#006100");
@@ -515,8 +518,9 @@ fn margins_table(ws: &mut Worksheet, cx: &Context, sz: &TableLayout) -> Result<(
             });
         }
     }
-    let layout = write_formula_table(ws, "Margins", 0, 0, &specs, n, &[sz, cx.stations])?;
+    let layout = write_formula_table(ws, cx.fm, "Margins", 0, 0, &specs, n, &[sz, cx.stations])?;
     ws.set_freeze_panes(1, 1)?;
+    print_setup(ws, Some((0, 0)), 3, true)?;
     ws.autofilter(0, 0, layout.row(n.max(1) - 1), specs.len() as u16 - 1)?;
     let red = Format::new().set_background_color("#FFC7CE").set_font_color("#9C0006").set_bold();
     let amber = Format::new().set_background_color("#FFEB9C").set_font_color("#9C5700");
@@ -607,8 +611,9 @@ fn mass_table(ws: &mut Worksheet, cx: &Context, sz: &TableLayout) -> Result<(Tab
         Spec::formula(Column::new("total", "kg/m", F::Fixed(3), "Box mass per unit span, the sum"), "SUM({upper_skin}:{ribs})", |s| m.per_span[s].total()),
         Spec::formula(Column::new("input_mass", "kg/m", F::Fixed(3), "Wing structure and systems mass per unit span of the Stations sheet (link to Inputs), for comparison").link(), "{Inputs!mass}", |s| ac.stations[s].mass_kg_per_m),
     ];
-    let layout = write_formula_table(ws, "Mass", 0, 0, &specs, n, &[sz, cx.stations])?;
+    let layout = write_formula_table(ws, cx.fm, "Mass", 0, 0, &specs, n, &[sz, cx.stations])?;
     ws.set_freeze_panes(1, 1)?;
+    print_setup(ws, Some((0, 0)), 1, true)?;
     // trapezoid integrals: Σ (y_i − y_{i−1}) (v_{i−1} + v_i)/2
     let (a, b) = (layout.row(0) + 1, layout.row(n.saturating_sub(1)) + 1);
     let sl = |key: &str, lo: u32, hi: u32| -> Result<String, XlsxError> {
@@ -641,7 +646,7 @@ fn mass_table(ws: &mut Worksheet, cx: &Context, sz: &TableLayout) -> Result<(Tab
         ("input_wing", "input wing mass, both wings [kg]", format!("2*{}", trap(&[("", "input_mass")])?), m.input_wing_mass_kg, "2 ∫ Stations mass dy"),
     ];
     let cells: Vec<Vec<Value>> = rows.iter().map(|(_, label, f, v, note)| vec![Value::from(*label), Value::Formula(f.clone(), *v), Value::from(*note)]).collect();
-    let mut next = write_cells(ws, row0, 0, &cols, &cells)?;
+    let mut next = write_cells(ws, cx.fm, row0, 0, &cols, &cells)?;
     if let Some(dm) = &cx.r.sizing.design_mass {
         ws.write_string(next, 0, "as-designed box, both wings [kg]")?;
         ws.write_number_with_format(next, 1, dm.wing_kg, &Format::new().set_num_format("#,##0.00").set_font_color(rust_xlsxwriter::Color::RGB(0x0000CC)))?;
@@ -655,7 +660,7 @@ fn mass_table(ws: &mut Worksheet, cx: &Context, sz: &TableLayout) -> Result<(Tab
 }
 
 /// The live component summary of the Summary sheet at `row0`; returns the next row.
-pub fn summary_components(ws: &mut Worksheet, row0: u32, ac: &Aircraft, r: &StandardResult, lay: &SizingLayouts) -> Result<u32, XlsxError> {
+pub fn summary_components(ws: &mut Worksheet, fm: &Formats, row0: u32, ac: &Aircraft, r: &StandardResult, lay: &SizingLayouts) -> Result<u32, XlsxError> {
     let s = &r.sizing.sized;
     let comps: [&Vec<ComponentResult>; 5] = [&s.skin_upper, &s.skin_lower, &s.web_front, &s.web_rear, &s.rib];
     let cols = [
@@ -693,7 +698,7 @@ pub fn summary_components(ws: &mut Worksheet, row0: u32, ac: &Aircraft, r: &Stan
             },
         ]);
     }
-    let next = write_cells(ws, row0, 0, &cols, &cells)?;
+    let next = write_cells(ws, fm, row0, 0, &cols, &cells)?;
     let red = Format::new().set_background_color("#FFC7CE").set_font_color("#9C0006").set_bold();
     let amber = Format::new().set_background_color("#FFEB9C").set_font_color("#9C5700");
     let cell = format!("D{}", row0 + 2);

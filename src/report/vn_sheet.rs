@@ -63,7 +63,7 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
         specs.push(Spec::value(Column::new(&format!("n_{label}"), "-", F::Fixed(4), &format!("Load factor of corner {label}")).input(), move |i| d[i].corner(label).map(|c| c.n).into()));
     }
     specs.push(Spec::value(Column::new("warnings", "", F::General, "Failed checks and choices made for this diagram").input(), |i| d[i].warnings.join("; ").into()));
-    let table = write_formula_table(ws, "V-n", 3, 0, &specs, d.len(), &[])?;
+    let table = write_formula_table(ws, fm, "V-n", 3, 0, &specs, d.len(), &[])?;
     ws.set_freeze_panes(4, 2)?;
     ws.autofilter(3, 0, table.row(d.len().max(1) - 1), specs.len() as u16 - 1)?;
 
@@ -111,17 +111,21 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
             })
             .collect();
         let c0 = i as u16 * W;
-        write_cells(ws, data_row, c0, &cols, &cells)?;
+        write_cells(ws, fm, data_row, c0, &cols, &cells)?;
         let rng = |c: u16, len: usize| ("V-n".to_string(), data_row + 1, c0 + c, data_row + len.max(1) as u32, c0 + c);
         let series = [
             Series::new("maneuver envelope", rng(0, man.len()), rng(1, man.len()), Style::Line, PALETTE[0]),
             Series::new("gust envelope", rng(2, gust.len()), rng(3, gust.len()), Style::Line, PALETTE[1]),
             Series::new("gust lines 1 ± Δn", rng(4, rays.len()), rng(5, rays.len()), Style::Dotted, PALETTE[6]),
-            Series::new("corners A C D E F H", rng(7, corners.len()), rng(8, corners.len()), Style::Markers, PALETTE[3]),
+            Series::new("corners A C D E F H", rng(7, corners.len()), rng(8, corners.len()), Style::Markers, PALETTE[3])
+                .labelled(corners.iter().map(|c| c.0.to_string()).collect()),
         ];
         let title = format!("V-n diagram — {} at {} m (EAS)", dg.mass_case, dg.altitude_m.round());
         let chart = scatter(&title, "V_EAS [m/s]", "n [-]", &series, Limits { x_min: Some(0.0), ..Limits::default() });
-        ws.insert_chart(charts_row + 22 * (i as u32 / 2), 12 * (i as u16 % 2), &chart)?;
+        ws.insert_chart_with_offset(charts_row + 22 * (i as u32 / 2), 0, &chart, 740 * (i as u32 % 2), 0)?;
     }
+    // print the table and the charts, not the chart data
+    crate::report::sheet::print_setup(ws, None, 2, true)?;
+    ws.set_print_area(0, 0, data_row.saturating_sub(2), specs.len() as u16 - 1)?;
     Ok(())
 }

@@ -19,7 +19,7 @@ use crate::methods::standard::StandardResult;
 use crate::model::Aircraft;
 use crate::report::charts::{scatter, Limits, Series, Style, PALETTE};
 use crate::report::formulas::{absolute, write_formula_table, Spec, TableLayout};
-use crate::report::sheet::{write_table, Column, Formats, NumberFormat as F, Value};
+use crate::report::sheet::{print_setup, write_table, Column, Formats, NumberFormat as F, Value};
 use crate::report::sizing_sheet::{self, SizingLayouts};
 
 /// The fixed document time of every workbook, so identical inputs give identical bytes.
@@ -140,7 +140,7 @@ pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str, extras:
         &mut sizing,
         &mut margins,
         &mut mass,
-        sizing_sheet::Context { ac, r, ids: &ids, stations: &stations, loads: &loads_layout, envelope: &envelope_layout },
+        sizing_sheet::Context { fm: &fm, ac, r, ids: &ids, stations: &stations, loads: &loads_layout, envelope: &envelope_layout },
     )?;
     envelope_charts(&mut envelope, ac, &envelope_layout, thesis_layout.as_ref())?;
     thickness_charts(&mut sizing, &lay, &stations, thesis_layout.as_ref())?;
@@ -194,15 +194,15 @@ fn summary_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardRe
         let (row, value) = mass.iter().find(|(k, _, _)| *k == key).map(|(_, row, v)| (*row, *v)).unwrap_or((0, 0.0));
         Ok(Value::Formula(absolute("Mass", row, 1), value))
     };
-    let rows: Vec<(&str, Value, &str)> = vec![
-        ("input", input.into(), "The aircraft file"),
-        ("regulation", ac.regulation.name().into(), "Airworthiness code of the load factors and gusts (DESIGN §6)"),
-        ("method", "standard".into(), "DESIGN §5"),
-        ("load cases", (r.cases.len() as f64).into(), "Cases sized for (sheet Cases)"),
-        ("safety factor", ac.safety_factor.into(), "Ultimate / limit (14 CFR 25.303)"),
-        ("half-wing box mass [kg]", link("half_wing")?, "Mass sheet: covers, webs and ribs of one half wing"),
-        ("wing box mass, both wings [kg]", link("wing")?, "Twice the half wing"),
-        ("input wing mass, both wings [kg]", link("input_wing")?, "∫ Stations mass dy, both wings, for comparison"),
+    let rows: Vec<(&str, Value, &str, F)> = vec![
+        ("input", input.into(), "The aircraft file", F::General),
+        ("regulation", ac.regulation.name().into(), "Airworthiness code of the load factors and gusts (DESIGN §6)", F::General),
+        ("method", "standard".into(), "DESIGN §5", F::General),
+        ("load cases", (r.cases.len() as f64).into(), "Cases sized for (sheet Cases)", F::Fixed(0)),
+        ("safety factor", ac.safety_factor.into(), "Ultimate / limit (14 CFR 25.303)", F::Fixed(2)),
+        ("half-wing box mass [kg]", link("half_wing")?, "Mass sheet: covers, webs and ribs of one half wing (link)", F::Grouped(1)),
+        ("wing box mass, both wings [kg]", link("wing")?, "Twice the half wing (link to Mass)", F::Grouped(1)),
+        ("input wing mass, both wings [kg]", link("input_wing")?, "∫ Stations mass dy, both wings, for comparison (link to Mass)", F::Grouped(1)),
     ];
     let cols = [
         Column::new("item", "", F::General, "What the row gives"),
@@ -214,9 +214,15 @@ fn summary_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardRe
         1 => rows[i].1.clone(),
         _ => rows[i].2.into(),
     })?;
+    for (i, (_, v, _, f)) in rows.iter().enumerate() {
+        if *f != F::General {
+            let col = if v.is_formula() { Column::new("v", "", *f, "").link() } else { Column::new("v", "", *f, "") };
+            crate::report::sheet::write_value(ws, 4 + i as u32, 1, v, &crate::report::sheet::data_format(&col))?;
+        }
+    }
     row += 1;
     ws.write_string_with_format(row, 0, "Sized components (live: MIN/MAX over Sizing and Margins)", &fm.caption)?;
-    row = sizing_sheet::summary_components(ws, row + 1, ac, r, lay)?;
+    row = sizing_sheet::summary_components(ws, fm, row + 1, ac, r, lay)?;
     let warnings: Vec<&String> = ac.warnings.iter().chain(&r.warnings).collect();
     if !warnings.is_empty() {
         row += 1;
@@ -228,6 +234,7 @@ fn summary_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardRe
     ws.set_column_width(0, 34)?;
     ws.set_column_width(1, 24)?;
     ws.set_column_width(2, 22)?;
+    print_setup(ws, None, 1, true)?;
     Ok(())
 }
 
@@ -501,6 +508,7 @@ fn inputs_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft) -> Result<(Tabl
     ws.set_column_width(1, 18)?;
     ws.set_column_width(4, 30)?;
     ws.set_freeze_panes(row0 + 1, 1)?;
+    print_setup(ws, None, 1, true)?;
     Ok((stations, names))
 }
 
@@ -517,10 +525,10 @@ fn cases_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResu
         Spec::formula(Column::new("q", "Pa", F::Grouped(1), "Dynamic pressure q = ½ ρ0 V_EAS², ρ0 = 1.225 kg/m³ (DESIGN §3)"), "0.5*1.225*{v_eas}*{v_eas}", |i| r.cases[i].dynamic_pressure_pa()),
         Spec::value(Column::new("mass", "kg", F::Grouped(1), "Aircraft mass of the case").input(), |i| ac.mass_cases[r.cases[i].mass_case].mass_kg.into()),
     ];
-    let t = write_formula_table(ws, "Cases", 0, 0, &specs, r.cases.len(), &[])?;
+    let t = write_formula_table(ws, fm, "Cases", 0, 0, &specs, r.cases.len(), &[])?;
     ws.set_freeze_panes(1, 1)?;
     ws.autofilter(0, 0, t.row(t.n_rows.max(1) - 1), specs.len() as u16 - 1)?;
-    let _ = fm;
+    print_setup(ws, Some((0, 0)), 1, true)?;
     Ok(())
 }
 
@@ -547,6 +555,7 @@ fn loads_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResu
     })?;
     ws.set_freeze_panes(1, 2)?;
     ws.autofilter(0, 0, last.saturating_sub(1).max(1), 4)?;
+    print_setup(ws, Some((0, 0)), 1, false)?;
     Ok(TableLayout::new("Loads", 0, 0, rows, &["case", "y", "V", "M", "T"]))
 }
 
@@ -573,6 +582,7 @@ fn envelope_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardR
     })?;
     ws.set_freeze_panes(1, 1)?;
     ws.autofilter(0, 0, last.saturating_sub(1).max(1), cols.len() as u16 - 1)?;
+    print_setup(ws, Some((0, 0)), 1, true)?;
     let keys: Vec<&str> = cols.iter().map(|c| c.key.as_str()).collect();
     Ok(TableLayout::new("Envelope", 0, 0, ac.stations.len(), &keys))
 }
@@ -590,7 +600,7 @@ fn envelope_charts(ws: &mut Worksheet, ac: &Aircraft, env: &TableLayout, thesis:
             let label = if *q == "T" { "thesis sheet as printed (per strip, n = 3.15, no 1.5)" } else { "thesis sheet as printed (n = 3.15, no 1.5)" };
             series.push(Series::new(label, t.chart_range("y")?, t.chart_range(q)?, Style::Dashed, PALETTE[3]));
         }
-        let chart = scatter(&format!("{what} envelope along the span — {}", ac.name), "y [m]", &format!("{q} [{unit}]"), &series, Limits::default());
+        let chart = scatter(&format!("{what} envelope — {}", ac.name), "y [m]", &format!("{q} [{unit}]"), &series, Limits::default());
         ws.insert_chart(1 + 22 * i as u32, col0, &chart)?;
     }
     Ok(())
@@ -621,7 +631,7 @@ fn thickness_charts(ws: &mut Worksheet, lay: &SizingLayouts, stations: &TableLay
             }
         }
         let chart = scatter(&format!("{title}: sized vs as-designed vs thesis"), "y [m]", "thickness [mm]", &series, Limits { y_min: Some(0.0), ..Limits::default() });
-        ws.insert_chart(row, 1 + 12 * i as u16, &chart)?;
+        ws.insert_chart_with_offset(row, 1, &chart, 740 * i as u32, 0)?;
     }
     Ok(())
 }
