@@ -81,7 +81,7 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
         let quirks = Quirks::from_assignments(&opts.quirks).map_err(|e| Error::Usage(format!("--quirk: {e}")))?;
         let sheet = baruna_thesis::compute(legacy, &quirks).map_err(|e| Error::Model(format!("method baruna-thesis: {e}")))?;
         let rows = comparison.unwrap_or_default();
-        let book = report::thesis_workbook::thesis_workbook(&ac.name, &input_name, legacy, &sheet, &rows);
+        let book = report::thesis_workbook::thesis_workbook(&ac.name, &input_name, legacy, &sheet, &rows, false);
         let written = write_outputs(&opts, book, || report::json::thesis_document(&ac, &sheet, &rows, &ac.warnings))?;
         if !opts.quiet {
             print!("{}", report::summary::thesis_summary(&ac, &sheet, &rows, &input_name, &written));

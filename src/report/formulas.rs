@@ -88,10 +88,10 @@ impl TableLayout {
     }
 }
 
-/// A sheet name as written in a reference: bare when it is letters, digits and `_` not
-/// starting with a digit, else in single quotes (`'V-n'`).
+/// A sheet name as written in a reference: bare when it is only letters and `_`, else in
+/// single quotes (`'V-n'`, and `'B1'`, which bare would read as a cell).
 pub fn quote_sheet(name: &str) -> String {
-    let bare = name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') && !name.starts_with(|c: char| c.is_ascii_digit());
+    let bare = !name.is_empty() && name.chars().all(|c| c.is_ascii_alphabetic() || c == '_');
     if bare {
         name.to_string()
     } else {

@@ -20,15 +20,24 @@ pub fn root(rel: &str) -> PathBuf {
 /// `dir`; returns (workbook, json). Run from the package root so the input name written into
 /// the outputs is `aircraft/baruna.xlsx` whatever the test's working directory.
 pub fn size_baruna(dir: &Path, thesis: bool) -> (PathBuf, PathBuf) {
+    size_baruna_with(dir, thesis, &[])
+}
+
+/// As [`size_baruna`], with `--quirk` assignments (method baruna-thesis).
+pub fn size_baruna_with(dir: &Path, thesis: bool, quirks: &[&str]) -> (PathBuf, PathBuf) {
     std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).expect("cd to the package root");
-    let stem = if thesis { "baruna-thesis" } else { "baruna-standard" };
+    let stem = match (thesis, quirks.is_empty()) {
+        (false, _) => "baruna-standard".to_string(),
+        (true, true) => "baruna-thesis".to_string(),
+        (true, false) => format!("baruna-thesis-{}", quirks.join("-").replace('=', "_")),
+    };
     let (xlsx, json) = (dir.join(format!("{stem}.xlsx")), dir.join(format!("{stem}.json")));
     let opts = wingbox::commands::size::SizeOptions {
         input: PathBuf::from(BARUNA),
         output: Some(xlsx.clone()),
         json: Some(json.clone()),
         method: Some(if thesis { wingbox::cli::MethodArg::BarunaThesis } else { wingbox::cli::MethodArg::Standard }),
-        quirks: vec![],
+        quirks: quirks.iter().map(|q| q.to_string()).collect(),
         cases: None,
         check_design: false,
         quiet: true,
