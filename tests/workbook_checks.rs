@@ -42,3 +42,76 @@ fn thesis_workbook_single_corrections_recalculate_in_ironcalc() {
         check_thesis(&[a.as_str()]);
     }
 }
+
+#[test]
+fn identical_inputs_give_identical_bytes() {
+    for thesis in [false, true] {
+        let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+        let (xa, ja) = size_baruna(a.path(), thesis);
+        let (xb, jb) = size_baruna(b.path(), thesis);
+        assert!(std::fs::read(&xa).unwrap() == std::fs::read(&xb).unwrap(), "workbook bytes differ (thesis: {thesis})");
+        assert!(std::fs::read(&ja).unwrap() == std::fs::read(&jb).unwrap(), "JSON bytes differ (thesis: {thesis})");
+    }
+}
+
+/// Header cells (the bold, filled cells of a table's first row) each carry a note; every
+/// number on Sizing, Margins and Mass is a formula; the key inputs are defined names.
+#[test]
+fn headers_have_notes_sizing_is_live_and_names_exist() {
+    let dir = tempfile::tempdir().unwrap();
+    for thesis in [false, true] {
+        let (xlsx, _) = size_baruna(dir.path(), thesis);
+        let model = ironcalc::import::load_from_xlsx(xlsx.to_str().unwrap(), "en", "UTC", "en").unwrap();
+        let mut headers = 0;
+        let mut missing = Vec::new();
+        for (i, ws) in model.workbook.worksheets.iter().enumerate() {
+            if ws.name == "Canary" {
+                continue;
+            }
+            let noted: std::collections::HashSet<String> = ws.comments.iter().filter(|c| !c.text.trim().is_empty()).map(|c| c.cell_ref.clone()).collect();
+            for c in model.get_all_cells().into_iter().filter(|c| c.index == i as u32) {
+                let style = model.get_style_for_cell(i as u32, c.row, c.column).unwrap();
+                let fill = format!("{:?}", style.fill).to_ascii_uppercase();
+                if style.font.b && (fill.contains("DCE6F1") || fill.contains("FFF2CC")) {
+                    headers += 1;
+                    let r = format!("{}{}", wingbox::error::column_letters(c.column as usize - 1), c.row);
+                    if !noted.contains(&r) {
+                        missing.push(format!("{}!{r}", ws.name));
+                    }
+                }
+            }
+        }
+        assert!(headers > if thesis { 100 } else { 300 }, "only {headers} header cells found");
+        assert!(missing.is_empty(), "headers without a note: {missing:?}");
+
+        if !thesis {
+            let cells = read_cells(&xlsx);
+            for sheet in ["Sizing", "Margins", "Mass"] {
+                let bad: Vec<String> = cells
+                    .iter()
+                    .filter(|c| c.sheet == sheet && c.formula.is_empty() && matches!(c.value, calamine::Data::Float(_)))
+                    .filter(|c| !(sheet == "Mass" && c.col == 1 && c.value.to_string().is_empty()))
+                    .map(|c| cell_ref(&c.sheet, c.row, c.col))
+                    .collect();
+                let allowed = if sheet == "Mass" { 1 } else { 0 }; // the as-designed mass (a value)
+                assert!(bad.len() <= allowed, "numbers that are not formulas on {sheet}: {bad:?}");
+            }
+            let sizing_formulas = cells.iter().filter(|c| c.sheet == "Sizing" && !c.formula.is_empty()).count();
+            assert!(sizing_formulas > 42 * 60, "{sizing_formulas} Sizing formulas");
+        }
+        let wb = calamine::open_workbook_auto(&xlsx).unwrap();
+        let names: Vec<String> = calamine::Reader::defined_names(&wb).iter().map(|(n, _)| n.clone()).collect();
+        let want: Vec<&str> = if thesis {
+            vec!["gravity", "load_factor", "youngs_modulus", "stringer_pitch", "stringer_area", "rib_pitch", "k_skin", "k_spar", "k_rib", "semi_span"]
+        } else {
+            vec![
+                "E_skin", "Fcy_skin", "Ftu_skin", "Fty_skin", "k_skin", "stringer_pitch", "stringer_area", "rib_pitch", "k_web", "k_rib", "E_spar", "Fsu_spar", "E_rib",
+                "Fcy_rib", "front_spar", "rear_spar", "safety_factor", "min_gauge_skin", "min_gauge_web", "min_gauge_rib", "gauges_skin", "gauges_web", "gauges_rib",
+                "smeared_stringer",
+            ]
+        };
+        for n in want {
+            assert!(names.iter().any(|x| x == n), "defined name {n} missing; have {names:?}");
+        }
+    }
+}

@@ -441,10 +441,16 @@ fn template(cx: &Ctx, table: Table, key: &str, k: usize) -> Cell {
 fn number_format(unit: &str, key: &str) -> F {
     match unit {
         _ if key == "eta" => F::Fixed(6),
-        "mm" | "mm2" => F::Fixed(4),
-        "N" | "N m" | "N/m" => F::Grouped(3),
-        "Pa" => F::Scientific,
         _ if key == "i_sp" => F::Scientific,
+        "mm" | "mm2" => F::Fixed(4),
+        "N" | "N m" | "N/m" | "kg" => F::Grouped(3),
+        "Pa" => F::Scientific,
+        "m" => F::Fixed(4),
+        "m2" => F::Fixed(5),
+        "m3" => F::Fixed(7),
+        "m/s" => F::Fixed(2),
+        "kg/m3" => F::Fixed(4),
+        "-" => F::Fixed(5),
         _ => F::General,
     }
 }

@@ -170,3 +170,73 @@ pub fn ironcalc_recalc(path: &Path, rel_tol: f64) -> Recalc {
     }
     out
 }
+
+/// Differences between two JSON documents: numbers within `rel_tol` relative, everything else
+/// exact; each difference as `path: a -> b`.
+pub fn json_differences(a: &serde_json::Value, b: &serde_json::Value, rel_tol: f64) -> Vec<String> {
+    fn walk(path: &str, a: &serde_json::Value, b: &serde_json::Value, rel_tol: f64, out: &mut Vec<String>) {
+        use serde_json::Value as J;
+        match (a, b) {
+            (J::Number(x), J::Number(y)) => {
+                let (x, y) = (x.as_f64().unwrap_or(f64::NAN), y.as_f64().unwrap_or(f64::NAN));
+                if wingbox::report::diff::relative_difference(x, y) > rel_tol {
+                    out.push(format!("{path}: {x} -> {y}"));
+                }
+            }
+            (J::Array(x), J::Array(y)) if x.len() == y.len() => {
+                for (i, (p, q)) in x.iter().zip(y).enumerate() {
+                    walk(&format!("{path}[{i}]"), p, q, rel_tol, out);
+                }
+            }
+            (J::Object(x), J::Object(y)) if x.keys().eq(y.keys()) => {
+                for (k, p) in x {
+                    walk(&format!("{path}.{k}"), p, &y[k], rel_tol, out);
+                }
+            }
+            _ if a == b => {}
+            _ => out.push(format!("{path}: {} -> {}", short(a), short(b))),
+        }
+    }
+    fn short(v: &serde_json::Value) -> String {
+        let s = v.to_string();
+        if s.len() > 80 {
+            format!("{}…", &s[..80])
+        } else {
+            s
+        }
+    }
+    let mut out = Vec::new();
+    walk("$", a, b, rel_tol, &mut out);
+    out
+}
+
+/// The standard workbook of the Baruna aircraft with the `Canary` sheet (a copy made only for
+/// an independent recalculation check), built with the same library calls as `wingbox size`.
+pub fn standard_with_canary() -> Vec<u8> {
+    use wingbox::methods::baruna_thesis::{compute, Quirks};
+    std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).unwrap();
+    let bundle = wingbox::input::read_input(Path::new(BARUNA)).unwrap();
+    let ac = bundle.aircraft;
+    let (env, cases) = wingbox::commands::load_cases(&ac).unwrap();
+    let result = wingbox::methods::standard::run(&ac, cases).unwrap();
+    let comparison = bundle.legacy.as_ref().map(|l| wingbox::methods::comparison::full_comparison(&ac, l).unwrap());
+    let printed = bundle.legacy.as_ref().map(|l| compute(l, &Quirks::all_on()).unwrap());
+    let extras = wingbox::report::workbook::Extras {
+        comparison: comparison.as_deref(),
+        vn: env.as_ref().map(|e| e.diagrams.as_slice()),
+        thesis: bundle.legacy.as_ref().zip(printed.as_ref()),
+        recalc_canary: true,
+    };
+    wingbox::report::workbook::standard_workbook(&ac, &result, BARUNA, &extras).unwrap()
+}
+
+/// The thesis workbook (all quirks on) with the `Canary` sheet.
+pub fn thesis_with_canary() -> Vec<u8> {
+    use wingbox::methods::baruna_thesis::{compute, Quirks};
+    std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).unwrap();
+    let bundle = wingbox::input::read_input(Path::new(BARUNA)).unwrap();
+    let legacy = bundle.legacy.as_ref().expect("Legacy sheets");
+    let sheet = compute(legacy, &Quirks::all_on()).unwrap();
+    let rows = wingbox::methods::comparison::full_comparison(&bundle.aircraft, legacy).unwrap();
+    wingbox::report::thesis_workbook::thesis_workbook(&bundle.aircraft.name, BARUNA, legacy, &sheet, &rows, true).unwrap()
+}
