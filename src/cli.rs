@@ -66,6 +66,19 @@ pub enum Command {
         /// Do not print the summary.
         #[arg(short, long)]
         quiet: bool,
+        /// Write the condensed beam of each mass case (CSV and NASTRAN bulk data) to this folder.
+        #[arg(long, value_name = "DIR")]
+        beam_export: Option<PathBuf>,
+        /// Iterate loads and wing mass: the structure mass in the loads becomes the sized box
+        /// (× mass factors) plus the Stations `nonstructural_mass`, until it settles.
+        #[arg(long)]
+        iterate: bool,
+        /// Relative wing-mass change at which the iteration stops.
+        #[arg(long, default_value_t = 1e-4)]
+        tolerance: f64,
+        /// Largest number of sizings of the iteration.
+        #[arg(long, default_value_t = 30)]
+        max_iterations: usize,
     },
     /// Read and check an input without sizing.
     Validate {
@@ -80,12 +93,42 @@ pub enum Command {
         #[arg(short = 'o', long = "output")]
         output: Option<PathBuf>,
     },
+    /// Tune the 14 CFR 25.341(a) discrete gust: print Δn against the gust gradient H at VC and VD
+    /// per mass case and altitude, and write Δn(H) and Δn(t) as SVG.
+    Gust {
+        /// Aircraft workbook or CSV folder.
+        input: PathBuf,
+        /// SVG file (default outputs/<stem>-gust.svg).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+    },
     /// Write a folder of CSV sheets (Aircraft.csv, Stations.csv, …) as one input workbook.
     Convert {
         /// Folder of CSV files named after the sheets.
         input: PathBuf,
         /// Workbook to write.
         output: PathBuf,
+    },
+    /// Read a VSPAERO .lod, XFLR5, AVL strip-force, DegenGeom or airfoil file and write what it
+    /// holds as a Stations table (CSV, or a sheet of a workbook) for review.
+    Import {
+        /// The file.
+        input: PathBuf,
+        /// Case of a multi-case file: 1-based number, or alpha=…, mach=…, beta=….
+        #[arg(long)]
+        case: Option<String>,
+        /// Surface: number or name (VSPAERO component, XFLR5 wing, AVL surface, DegenGeom surface).
+        #[arg(long)]
+        surface: Option<String>,
+        /// Which half: auto, starboard or port.
+        #[arg(long)]
+        half: Option<String>,
+        /// Unit of the file's lengths when it has none (VSPAERO, AVL), e.g. ft.
+        #[arg(long)]
+        length_unit: Option<String>,
+        /// Output: a .csv file, or an .xlsx workbook (default: print the CSV).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
     },
     /// List the quirk switches of method baruna-thesis (for --quirk NAME=on|off).
     Quirks,

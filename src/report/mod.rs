@@ -5,6 +5,7 @@ pub mod charts;
 pub mod diff;
 pub mod files;
 pub mod formulas;
+pub mod gust_svg;
 pub mod input_workbook;
 pub mod json;
 pub mod method_sheet;

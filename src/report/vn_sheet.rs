@@ -1,7 +1,7 @@
 //! The `V-n` sheet of a standard workbook: one row per mass case and altitude with every key
 //! of the JSON `vn` block (speeds, load factors, gust parameters, corners), the outlines a chart
 //! draws, and one native V-n chart per diagram (maneuver envelope, gust envelope, Pratt gust
-//! lines, corners). Weight, wing loading, VS1, μ, Kg and the gust Δn are live formulas over the
+//! lines, the tuned discrete gust where computed, corners). Weight, wing loading, VS1, μ, Kg and the gust Δn are live formulas over the
 //! Inputs names `s_ref`, `mac`, `cl_alpha`, `cl_max`.
 
 use rust_xlsxwriter::{Worksheet, XlsxError};
@@ -58,6 +58,21 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
         Spec::formula(Column::new("dn_vc", "-", F::Fixed(4), "Gust increment at VC"), "{kg}*1.225*{ude_vc}*{vc}*cl_alpha/(2*{wing_loading})", |i| d[i].dn_vc),
         Spec::formula(Column::new("dn_vd", "-", F::Fixed(4), "Gust increment at VD"), "{kg}*1.225*{ude_vd}*{vd}*cl_alpha/(2*{wing_loading})", |i| d[i].dn_vd),
     ];
+    type Tuned = fn(&VnDiagram) -> Option<&crate::envelope::tuned_gust::TunedGust>;
+    let tuned: [(&str, Tuned); 2] = [("vc", |d| d.tuned_vc.as_ref()), ("vd", |d| d.tuned_vd.as_ref())];
+    for (tag, get) in tuned {
+        let up = tag.to_uppercase();
+        let col = |k: &str, unit: &str, f: F, note: String| Column::new(&format!("tuned_{tag}_{k}"), unit, f, &note).input();
+        let num = move |i: usize, pick: fn(&crate::envelope::tuned_gust::TunedGust) -> f64| -> Value { get(&d[i]).map(pick).into() };
+        specs.push(Spec::value(col("uref", "m/s", F::Fixed(4), format!("Tuned discrete gust at {up} (14 CFR 25.341(a)): reference gust velocity Uref at this altitude (half at VD), EAS; empty for gust_method = pratt")), move |i| num(i, |t| t.uref_eas_mps)));
+        specs.push(Spec::value(col("fg", "-", F::Fixed(4), format!("Flight profile alleviation factor Fg at {up} (25.341(a)(6))")), move |i| num(i, |t| t.fg)));
+        specs.push(Spec::value(col("h", "m", F::Fixed(2), format!("Tuned gust gradient H at {up}: the H in 9..107 m giving the largest response")), move |i| num(i, |t| t.h_tuned_m)));
+        specs.push(Spec::value(col("uds", "m/s", F::Fixed(4), format!("Design gust velocity Uds = Uref Fg (H/107)^(1/6) of the tuned gradient at {up}, EAS")), move |i| num(i, |t| t.uds_eas_mps)));
+        specs.push(Spec::value(col("dn", "-", F::Fixed(4), format!("Load-factor increment max |Δn(t)| of the tuned 1−cos gust at {up} (Wagner/Küssner plunge response); cases 1 ± Δn")), move |i| num(i, |t| t.delta_n)));
+        specs.push(Spec::value(col("dn_sharp", "-", F::Fixed(4), format!("Quasi-steady sharp-edged increment ρ0 Uds V a/(2 W/S) of the tuned Uds at {up}")), move |i| num(i, |t| t.dn_sharp)));
+        specs.push(Spec::value(col("t_peak", "s", F::Fixed(4), format!("Time of the extreme after gust entry at {up}")), move |i| num(i, |t| t.t_peak_s)));
+        specs.push(Spec::value(col("rebound", "", F::General, format!("Whether the extreme at {up} is the rebound after the gust")), move |i| get(&d[i]).map_or(Value::Empty, |t| t.rebound.to_string().into())));
+    }
     for label in CORNERS {
         specs.push(Spec::value(Column::new(&format!("v_{label}"), "m/s", F::Fixed(3), &format!("Speed of corner {label} of the 25.333(b) figure")).input(), move |i| d[i].corner(label).map(|c| c.v_eas_mps).into()));
         specs.push(Spec::value(Column::new(&format!("n_{label}"), "-", F::Fixed(4), &format!("Load factor of corner {label}")).input(), move |i| d[i].corner(label).map(|c| c.n).into()));
@@ -72,7 +87,7 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
     let chart_rows = 22 * d.len().div_ceil(2) as u32;
     let data_row = charts_row + chart_rows + 1;
     ws.write_string_with_format(data_row - 1, 0, "Chart data: maneuver outline, gust envelope, gust lines and corners of each diagram", &fm.caption)?;
-    const W: u16 = 9;
+    const W: u16 = 12;
     for (i, dg) in d.iter().enumerate() {
         let tag = format!("{}_{}m", dg.mass_case, dg.altitude_m.round());
         let man = dg.maneuver_outline();
@@ -82,6 +97,10 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
             rays.extend([(0.0, 1.0), (g.v_eas_mps, 1.0 + g.delta_n), (0.0, 1.0), (g.v_eas_mps, 1.0 - g.delta_n)]);
         }
         let corners: Vec<(&str, f64, f64)> = dg.corners.iter().map(|c| (c.label, c.v_eas_mps, c.n)).collect();
+        let mut tuned_rays = Vec::new();
+        for t in [&dg.tuned_vc, &dg.tuned_vd].into_iter().flatten() {
+            tuned_rays.extend([(0.0, 1.0), (t.v_eas_mps, 1.0 + t.delta_n), (0.0, 1.0), (t.v_eas_mps, 1.0 - t.delta_n)]);
+        }
         let cols = vec![
             Column::new(&format!("V_maneuver_{tag}"), "m/s", F::Fixed(3), "Maneuver envelope outline: positive stall curve (V/VS1)², n_pos to VD, negative branch, negative stall curve").input(),
             Column::new(&format!("n_maneuver_{tag}"), "-", F::Fixed(4), "Load factor of the outline").input(),
@@ -92,8 +111,10 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
             Column::new(&format!("corner_{tag}"), "", F::General, "Corner label").input(),
             Column::new(&format!("V_corner_{tag}"), "m/s", F::Fixed(3), "Corner speed").input(),
             Column::new(&format!("n_corner_{tag}"), "-", F::Fixed(4), "Corner load factor").input(),
+            Column::new(&format!("V_tuned_lines_{tag}"), "m/s", F::Fixed(3), "Tuned discrete gust (25.341(a)) lines from (0, 1) to (V, 1 ± Δn) at VC and VD").input(),
+            Column::new(&format!("n_tuned_lines_{tag}"), "-", F::Fixed(4), "Load factor of the tuned gust lines").input(),
         ];
-        let rows = man.len().max(gust.len()).max(rays.len()).max(corners.len());
+        let rows = man.len().max(gust.len()).max(rays.len()).max(corners.len()).max(tuned_rays.len());
         let cells: Vec<Vec<Value>> = (0..rows)
             .map(|k| {
                 let pair = |v: &[(f64, f64)], j: usize| -> Value { v.get(k).map_or(Value::Empty, |p| if j == 0 { p.0.into() } else { p.1.into() }) };
@@ -107,19 +128,24 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
                     corners.get(k).map_or(Value::Empty, |c| c.0.into()),
                     corners.get(k).map_or(Value::Empty, |c| c.1.into()),
                     corners.get(k).map_or(Value::Empty, |c| c.2.into()),
+                    pair(&tuned_rays, 0),
+                    pair(&tuned_rays, 1),
                 ]
             })
             .collect();
         let c0 = i as u16 * W;
         write_cells(ws, fm, data_row, c0, &cols, &cells)?;
         let rng = |c: u16, len: usize| ("V-n".to_string(), data_row + 1, c0 + c, data_row + len.max(1) as u32, c0 + c);
-        let series = [
+        let mut series = vec![
             Series::new("maneuver envelope", rng(0, man.len()), rng(1, man.len()), Style::Line, PALETTE[0]),
             Series::new("gust envelope", rng(2, gust.len()), rng(3, gust.len()), Style::Line, PALETTE[1]),
             Series::new("gust lines 1 ± Δn", rng(4, rays.len()), rng(5, rays.len()), Style::Dotted, PALETTE[6]),
             Series::new("corners A C D E F H", rng(7, corners.len()), rng(8, corners.len()), Style::Markers, PALETTE[3])
                 .labelled(corners.iter().map(|c| c.0.to_string()).collect()),
         ];
+        if !tuned_rays.is_empty() {
+            series.push(Series::new("tuned discrete gust 1 ± Δn (25.341(a))", rng(9, tuned_rays.len()), rng(10, tuned_rays.len()), Style::Dashed, PALETTE[4]));
+        }
         let title = format!("V-n diagram — {} at {} m (EAS)", dg.mass_case, dg.altitude_m.round());
         let chart = scatter(&title, "V_EAS [m/s]", "n [-]", &series, Limits { x_min: Some(0.0), ..Limits::default() });
         ws.insert_chart_with_offset(charts_row + 22 * (i as u32 / 2), 0, &chart, 740 * (i as u32 % 2), 0)?;

@@ -41,6 +41,10 @@ pub fn size_baruna_with(dir: &Path, thesis: bool, quirks: &[&str]) -> (PathBuf, 
         cases: None,
         check_design: false,
         quiet: true,
+        beam_export: None,
+        iterate: false,
+        iterate_tolerance: 1e-4,
+        iterate_max: 30,
     };
     let code = wingbox::commands::size::run(opts).expect("wingbox size");
     assert_eq!(code, 0);
