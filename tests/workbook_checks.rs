@@ -115,3 +115,78 @@ fn headers_have_notes_sizing_is_live_and_names_exist() {
         }
     }
 }
+
+fn assert_recalculates(xlsx: &std::path::Path, what: &str) {
+    let r = ironcalc_recalc(xlsx, 1e-9);
+    println!("{}", r.summary(what));
+    assert!(r.formulas > 1000, "{}", r.summary(what));
+    assert!(r.failures.is_empty(), "{}\n{}", r.summary(what), r.failures.iter().take(40).cloned().collect::<Vec<_>>().join("\n"));
+}
+
+#[test]
+fn male_uav_workbook_recalculates_in_ironcalc() {
+    let dir = tempfile::tempdir().unwrap();
+    let (xlsx, _) = size_input(std::path::Path::new("aircraft/male-uav.xlsx"), dir.path(), false, &[], None);
+    assert_recalculates(&xlsx, "IronCalc, male-uav");
+}
+
+/// The branches Baruna does not take: no standard gauges, no web stiffeners, heavy stringers
+/// (the trigonometric root of the skin-buckling cubic), plain skin (a = 0), explicit cases
+/// only (no V-n sheet), no Legacy sheets (no Method sheet), no as-designed thicknesses.
+#[test]
+fn variants_recalculate_in_ironcalc() {
+    for (tag, stringer_area_mm2) in [("heavy-stringers", "600"), ("plain-skin", "0")] {
+        let dir = tempfile::tempdir().unwrap();
+        let folder = dir.path().join("variant");
+        std::fs::create_dir_all(&folder).unwrap();
+        std::fs::create_dir_all(dir.path().join("airfoils")).unwrap();
+        std::fs::copy(root("aircraft/airfoils/ms317.dat"), dir.path().join("airfoils/ms317.dat")).unwrap();
+        for f in std::fs::read_dir(root("aircraft/baruna")).unwrap() {
+            let p = f.unwrap().path();
+            let name = p.file_name().unwrap().to_string_lossy().to_string();
+            if ["Gauges.csv", "Legacy.csv", "LegacyParameters.csv"].contains(&name.as_str()) || !name.ends_with(".csv") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&p).unwrap();
+            let text = match name.as_str() {
+                "Aircraft.csv" => text
+                    .lines()
+                    .filter(|l| !l.starts_with("web_stiffener_pitch,"))
+                    .map(|l| if l.starts_with("stringer_area,") { format!("stringer_area,{stringer_area_mm2},mm2,variant") } else { l.to_string() })
+                    .collect::<Vec<_>>()
+                    .join("\n"),
+                "Stations.csv" => {
+                    // drop the as-designed thickness columns
+                    let mut rows = csv::Reader::from_reader(text.as_bytes());
+                    let headers = rows.headers().unwrap().clone();
+                    let keep: Vec<usize> = headers.iter().enumerate().filter(|(_, h)| !h.starts_with("t_")).map(|(i, _)| i).collect();
+                    let mut out = csv::Writer::from_writer(vec![]);
+                    out.write_record(keep.iter().map(|&i| &headers[i])).unwrap();
+                    for r in rows.records() {
+                        let r = r.unwrap();
+                        out.write_record(keep.iter().map(|&i| &r[i])).unwrap();
+                    }
+                    String::from_utf8(out.into_inner().unwrap()).unwrap()
+                }
+                _ => text,
+            };
+            std::fs::write(folder.join(&name), text).unwrap();
+        }
+        let (xlsx, _) = size_input(&folder, dir.path(), false, &[], Some(wingbox::cli::CasesArg::Explicit));
+        let sheets: Vec<String> = calamine::Reader::sheet_names(&calamine::open_workbook_auto(&xlsx).unwrap()).to_vec();
+        assert!(!sheets.iter().any(|s| s == "V-n" || s == "Method"), "{sheets:?}");
+        assert_recalculates(&xlsx, &format!("IronCalc, variant {tag}"));
+        if tag == "heavy-stringers" {
+            // some stations take the trigonometric branch of the cubic: 0 < C < 4a³/27
+            let a: f64 = 600e-6 / 0.1524;
+            let cells = read_cells(&xlsx);
+            let header = cells.iter().find(|c| c.sheet == "Sizing" && c.row == 0 && matches!(&c.value, calamine::Data::String(s) if s.starts_with("skin_upper_buckling_C"))).expect("C column");
+            let trig = cells
+                .iter()
+                .filter(|c| c.sheet == "Sizing" && c.col == header.col && c.row > 0)
+                .filter(|c| matches!(c.value, calamine::Data::Float(x) if x > 0.0 && x < 4.0 * a.powi(3) / 27.0))
+                .count();
+            assert!(trig > 0, "no station takes the trigonometric branch");
+        }
+    }
+}

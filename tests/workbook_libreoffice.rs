@@ -55,6 +55,7 @@ fn check(stem: &str, bytes: Vec<u8>) {
         read_cells(&recalculated).into_iter().map(|c| ((c.sheet.clone(), c.row, c.col), c.value)).collect();
     let canary = after.get(&("Canary".to_string(), 2, 1)).cloned();
     assert_eq!(canary, Some(Data::Float(2.0)), "the canary (=1+1 cached 999) was not recalculated: {canary:?}");
+    let margins = margin_cells(&before);
     let (mut numbers, mut formulas, mut max_rel, mut worst) = (0usize, 0usize, 0.0f64, String::new());
     let mut failures = Vec::new();
     for c in before.iter().filter(|c| c.sheet != "Canary") {
@@ -64,7 +65,12 @@ fn check(stem: &str, bytes: Vec<u8>) {
             Some(Data::Float(b)) => {
                 numbers += 1;
                 formulas += usize::from(!c.formula.is_empty());
-                let rel = wingbox::report::diff::relative_difference(a, *b);
+                // a margin MS = ratio − 1 is compared on its ratio (see workbook_support::Recalc::compare)
+                let rel = if margins.contains(&(c.sheet.clone(), c.row, c.col)) {
+                    wingbox::report::diff::relative_difference(1.0 + a, 1.0 + *b)
+                } else {
+                    wingbox::report::diff::relative_difference(a, *b)
+                };
                 if rel > max_rel {
                     max_rel = rel;
                     worst = at.clone();

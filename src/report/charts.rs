@@ -66,6 +66,10 @@ pub struct Limits {
     pub y_max: Option<f64>,
     /// x-axis minimum.
     pub x_min: Option<f64>,
+    /// x-axis maximum.
+    pub x_max: Option<f64>,
+    /// y-axis major unit.
+    pub y_major: Option<f64>,
 }
 
 /// A scatter chart with straight lines: `title`, axis names, series, fixed limits.
@@ -136,6 +140,12 @@ pub fn scatter(title: &str, x_name: &str, y_name: &str, series: &[Series], limit
     }
     if let Some(v) = limits.x_min {
         chart.x_axis().set_min(v);
+    }
+    if let Some(v) = limits.x_max {
+        chart.x_axis().set_max(v);
+    }
+    if let Some(v) = limits.y_major {
+        chart.y_axis().set_major_unit(v);
     }
     chart.legend().set_position(ChartLegendPosition::Bottom);
     chart.set_width(720).set_height(420);

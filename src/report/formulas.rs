@@ -283,18 +283,27 @@ pub fn write_formula_table(
 ///
 /// `c` and `a` are Excel expressions (wrapped in parentheses here); `c` must be positive.
 pub fn stiffened_skin_root(c: &str, a: &str) -> String {
-    let (c, a) = (format!("({c})"), format!("({a})"));
+    let simple = |x: &str| x.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_' || ch == '{' || ch == '}' || ch == '$');
+    let wrap = |x: &str| if simple(x) { x.to_string() } else { format!("({x})") };
+    let (c, a) = (wrap(c), wrap(a));
     let w = format!("({c}/2-{a}^3/27+SQRT({c}*({c}/4-{a}^3/27)))^(1/3)");
     format!("IF({c}>=4*{a}^3/27,{w}+{a}^2/(9*{w})-{a}/3,{a}/3*(2*COS(ACOS(27*{c}/(2*{a}^3)-1)/3)-1))")
 }
 
 /// Excel form of rounding a thickness `t` (an expression, in the unit of `gauges`) up to the
 /// smallest standard gauge ≥ t·(1 − 1e-12) of the named range `gauges` (as
-/// `gauges::round_up_to_gauge`); above the largest gauge the thickness stays unrounded.
+/// `gauges::round_up_to_gauge`); above the largest gauge the thickness is the requirement plus
+/// the 1e-12 relative allowance of `component::EXACT_THICKNESS_MARGIN`.
 /// COUNTIF counts the gauges below the threshold; SMALL takes the next one.
 pub fn round_up_to_gauge(t: &str, gauges: &str) -> String {
     let below = format!("COUNTIF({gauges},\"<\"&(({t})*(1-1E-12)))");
-    format!("IF({below}>=COUNT({gauges}),{t},SMALL({gauges},{below}+1))")
+    format!("IF({below}>=COUNT({gauges}),{},SMALL({gauges},{below}+1))", exact_thickness(t))
+}
+
+/// A requirement `t` that no standard gauge rounds, plus the 1e-12 relative allowance that
+/// keeps its margin from showing a spurious negative (`component::EXACT_THICKNESS_MARGIN`).
+pub fn exact_thickness(t: &str) -> String {
+    format!("({t})*(1+1E-12)")
 }
 
 #[cfg(test)]

@@ -33,7 +33,7 @@ use rust_xlsxwriter::{ConditionalFormatFormula, Format, Worksheet, XlsxError};
 
 use crate::methods::standard::StandardResult;
 use crate::model::Aircraft;
-use crate::report::formulas::{round_up_to_gauge, stiffened_skin_root, write_formula_table, Cached, Spec, TableLayout};
+use crate::report::formulas::{exact_thickness, round_up_to_gauge, stiffened_skin_root, write_formula_table, Cached, Spec, TableLayout};
 use crate::report::sheet::{col_letter, print_setup, write_cells, Column, Formats, NumberFormat as F, Value};
 use crate::sizing::{ComponentResult, Criterion};
 
@@ -235,6 +235,16 @@ fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxErr
             "skin_upper" | "skin_lower" => {
                 let sd = cover_sides(key);
                 let (nc, nt) = sd.n;
+                let c_key = format!("{key}_buckling_C");
+                let panel_c = move |s: usize| {
+                    let n_c = if *key == "skin_upper" { sz.loads.upper[s].compression_npm } else { sz.loads.lower[s].compression_npm };
+                    n_c * ac.stiffening.stringer_pitch_m * ac.stiffening.stringer_pitch_m / (ac.buckling.k_skin * ac.materials.skin.e_pa)
+                };
+                specs.push(Spec::formula(
+                    Column::new(&c_key, "m3", F::Scientific, &format!("Constant of the skin-buckling cubic of the {name}, C = N b_st²/(K E): the skin needs t³ + a t² − C = 0, a = A_st/b_st (with a = 0, t = C^(1/3), Baruna eq 3.4)")),
+                    format!("{{{nc}}}*1000*stringer_pitch^2/(k_skin*E_skin)"),
+                    panel_c,
+                ));
                 for &crit in crits {
                     let k = format!("{key}_{}", short(crit));
                     let (note, template) = match crit {
@@ -244,7 +254,7 @@ fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxErr
                         ),
                         Criterion::SkinBuckling => (
                             format!("{name} needed against skin buckling between stringers: N/t_e ≤ K E (t/b_st)², i.e. the positive root of K E t² (t + a)/b² = N, a = A_st/b_st (Bruhn C5; DESIGN §5). Closed form of t³ + a t² − N b²/(K E) = 0: Cardano when N b²/(K E) ≥ 4a³/27, else the trigonometric form (wingbox solves it by Newton)"),
-                            format!("IF({{{nc}}}<=0,0,1000*{})", stiffened_skin_root(&format!("{{{nc}}}*1000*stringer_pitch^2/(k_skin*E_skin)"), "smeared_stringer")),
+                            format!("IF({{{nc}}}<=0,0,1000*{})", stiffened_skin_root(&format!("{{{c_key}}}"), "smeared_stringer")),
                         ),
                         Criterion::TensionStrength => (
                             format!("{name} needed for tension strength: N/t_e ≤ Ftu at ultimate load → t = max(N/Ftu − A_st/b_st, 0)"),
@@ -333,11 +343,11 @@ fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxErr
             _ => ("gauges_rib", &ac.gauges.rib_m),
         };
         let (t_template, t_note) = if gauges.1.is_empty() {
-            (format!("{{{req_key}}}"), format!("Sized {name} thickness = the largest requirement (no standard gauges given)"))
+            (exact_thickness(&format!("{{{req_key}}}")), format!("Sized {name} thickness = the largest requirement × (1 + 1e-12), no standard gauges given (the allowance keeps rounding from showing a negative margin)"))
         } else {
             (
                 format!("1000*{}", round_up_to_gauge(&format!("{{{req_key}}}/1000"), gauges.0)),
-                format!("Sized {name} thickness: the largest requirement rounded up to the next standard gauge of {} (COUNTIF/SMALL, 1e-12 relative tolerance; kept unrounded above the largest gauge)", gauges.0),
+                format!("Sized {name} thickness: the largest requirement rounded up to the next standard gauge of {} (COUNTIF/SMALL, 1e-12 relative tolerance; above the largest gauge the requirement × (1 + 1e-12))", gauges.0),
             )
         };
         specs.push(Spec::formula(Column::new(&format!("t_{key}"), "mm", F::Fixed(3), &t_note), t_template, move |s| comp[s].thickness_m * 1e3));
@@ -461,6 +471,12 @@ fn margins_table(ws: &mut Worksheet, cx: &Context, sz: &TableLayout) -> Result<(
             keys.push((k, crit.name()));
         }
         push_min_columns(&mut specs, &mut ms_cols, key, name, "", &keys, &case_of, move |s| comp[s].min_margin().map(|m| (m.0, m.1, m.2.map(|k| ids[k].to_string()))));
+        let mk = format!("MS_min_{key}");
+        specs.push(Spec::formula(
+            Column::new(&format!("{key}_at_min"), "-", F::Fixed(0), &format!("1 at the stations whose smallest margin of the sized {name} is within 1e-9 (× max(1, |MS|)) of the smallest along the span, else 0: the Summary names the first of them (margins equal to rounding tie)")),
+            format!("IF({{{mk}}}=\"\",0,IF({{{mk}}}<=MIN({{{mk}@all}})+1E-9*MAX(1,ABS(MIN({{{mk}@all}}))),1,0))"),
+            move |s| if at_min(comp, s) { 1.0 } else { 0.0 },
+        ));
 
         let dcomp = design[ci].1;
         if dcomp.iter().any(Option::is_some) {
@@ -577,6 +593,24 @@ fn push_min_columns<'a>(
     ));
 }
 
+/// The smallest margin of a component along the span.
+fn span_min(comp: &[ComponentResult]) -> Option<f64> {
+    comp.iter().filter_map(|c| c.min_margin().map(|m| m.0)).min_by(f64::total_cmp)
+}
+
+/// Whether station `s` has the smallest margin of the component along the span, to 1e-9.
+fn at_min(comp: &[ComponentResult], s: usize) -> bool {
+    match (span_min(comp), comp[s].min_margin()) {
+        (Some(m), Some(x)) => x.0 <= m + 1e-9 * m.abs().max(1.0),
+        _ => false,
+    }
+}
+
+/// The first station with the smallest margin of the component (ties to 1e-9).
+fn first_at_min(comp: &[ComponentResult]) -> Option<usize> {
+    (0..comp.len()).find(|&s| at_min(comp, s))
+}
+
 fn design_thickness(ac: &Aircraft, key: &str, s: usize) -> Option<f64> {
     let d = &ac.stations[s].design;
     match key {
@@ -613,6 +647,7 @@ fn mass_table(ws: &mut Worksheet, cx: &Context, sz: &TableLayout) -> Result<(Tab
     ];
     let layout = write_formula_table(ws, cx.fm, "Mass", 0, 0, &specs, n, &[sz, cx.stations])?;
     ws.set_freeze_panes(1, 1)?;
+    ws.autofilter(0, 0, layout.row(n.max(1) - 1), specs.len() as u16 - 1)?;
     print_setup(ws, Some((0, 0)), 1, true)?;
     // trapezoid integrals: Σ (y_i − y_{i−1}) (v_{i−1} + v_i)/2
     let (a, b) = (layout.row(0) + 1, layout.row(n.saturating_sub(1)) + 1);
@@ -670,7 +705,7 @@ pub fn summary_components(ws: &mut Worksheet, fm: &Formats, row0: u32, ac: &Airc
         Column::new("MS_min", "-", F::Fixed(3), "Smallest margin of safety MS = allowable/applied − 1 over all stations and criteria (MIN over Margins)"),
         Column::new("criterion", "", F::General, "Criterion of the smallest margin (INDEX/MATCH over Margins)"),
         Column::new("case", "", F::General, "Load case of the smallest margin"),
-        Column::new("y", "m", F::Fixed(3), "Station of the smallest margin (the first where several are equal)"),
+        Column::new("y", "m", F::Fixed(3), "Station of the smallest margin (the first of those within 1e-9 of it: Margins column *_at_min)"),
     ];
     let (sz, mg) = (&lay.sizing, &lay.margins);
     let mut cells = Vec::new();
@@ -678,16 +713,18 @@ pub fn summary_components(ws: &mut Worksheet, fm: &Formats, row0: u32, ac: &Airc
         let comp = comps[i];
         let t_range = sz.column_range(&format!("t_{key}"))?;
         let ms_range = mg.column_range(&format!("MS_min_{key}"))?;
-        let min = comp.iter().enumerate().filter_map(|(st, x)| x.min_margin().map(|m| (m, st))).min_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+        let station = first_at_min(comp);
+        let min = station.and_then(|st| comp[st].min_margin().map(|m| (m, st)));
         let ms_cell = format!("D{}", row0 + 2 + i as u32);
-        let at = |col: &str| -> Result<String, XlsxError> { Ok(format!("IF({ms_cell}=\"\",\"\",INDEX({},MATCH({ms_cell},{ms_range},0)))", mg.column_range(col)?)) };
+        let flag = mg.column_range(&format!("{key}_at_min"))?;
+        let at = |col: &str| -> Result<String, XlsxError> { Ok(format!("IF({ms_cell}=\"\",\"\",INDEX({},MATCH(1,{flag},0)))", mg.column_range(col)?)) };
         let t = comp.iter().map(|x| x.thickness_m * 1e3);
         cells.push(vec![
             Value::from(*name),
             Value::Formula(format!("MIN({t_range})"), t.clone().fold(f64::INFINITY, f64::min)),
             Value::Formula(format!("MAX({t_range})"), t.fold(f64::NEG_INFINITY, f64::max)),
-            match min {
-                Some(m) => Value::Formula(format!("IF(COUNT({ms_range})=0,\"\",MIN({ms_range}))"), m.0 .0),
+            match span_min(comp) {
+                Some(m) => Value::Formula(format!("IF(COUNT({ms_range})=0,\"\",MIN({ms_range}))"), m),
                 None => Value::FormulaText(format!("IF(COUNT({ms_range})=0,\"\",MIN({ms_range}))"), String::new()),
             },
             Value::FormulaText(at(&format!("{key}_min_criterion"))?, min.map(|m| m.0 .1.name().to_string()).unwrap_or_default()),

@@ -143,8 +143,8 @@ pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str, extras:
         sizing_sheet::Context { fm: &fm, ac, r, ids: &ids, stations: &stations, loads: &loads_layout, envelope: &envelope_layout },
     )?;
     envelope_charts(&mut envelope, ac, &envelope_layout, thesis_layout.as_ref())?;
-    thickness_charts(&mut sizing, &lay, &stations, thesis_layout.as_ref())?;
-    margin_chart(&mut margins, &lay)?;
+    thickness_charts(&mut sizing, ac, &lay, &stations, thesis_layout.as_ref())?;
+    margin_chart(&mut margins, ac, &lay)?;
     let mut summary = new_sheet("Summary")?;
     summary_sheet(&mut summary, &fm, ac, r, input, &lay)?;
 
@@ -600,14 +600,20 @@ fn envelope_charts(ws: &mut Worksheet, ac: &Aircraft, env: &TableLayout, thesis:
             let label = if *q == "T" { "thesis sheet as printed (per strip, n = 3.15, no 1.5)" } else { "thesis sheet as printed (n = 3.15, no 1.5)" };
             series.push(Series::new(label, t.chart_range("y")?, t.chart_range(q)?, Style::Dashed, PALETTE[3]));
         }
-        let chart = scatter(&format!("{what} envelope — {}", ac.name), "y [m]", &format!("{q} [{unit}]"), &series, Limits::default());
+        let chart = scatter(&format!("{what} envelope — {}", ac.name), "y [m]", &format!("{q} [{unit}]"), &series, span_axis(ac));
         ws.insert_chart(1 + 22 * i as u32, col0, &chart)?;
     }
     Ok(())
 }
 
-/// Covers, webs and ribs: sized vs as-designed vs thesis thickness against y.
-fn thickness_charts(ws: &mut Worksheet, lay: &SizingLayouts, stations: &TableLayout, thesis: Option<&TableLayout>) -> Result<(), XlsxError> {
+/// The x axis of a chart along the span: 0 to b/2.
+fn span_axis(ac: &Aircraft) -> Limits {
+    Limits { x_min: Some(0.0), x_max: Some(ac.semi_span_m()), ..Limits::default() }
+}
+
+/// Covers, webs and ribs: sized vs as-designed vs thesis thickness against y, stacked below
+/// the Sizing table (so they print on its first page column).
+fn thickness_charts(ws: &mut Worksheet, ac: &Aircraft, lay: &SizingLayouts, stations: &TableLayout, thesis: Option<&TableLayout>) -> Result<(), XlsxError> {
     let sz = &lay.sizing;
     let y = sz.chart_range("y")?;
     let yi = stations.chart_range("y")?;
@@ -630,21 +636,27 @@ fn thickness_charts(ws: &mut Worksheet, lay: &SizingLayouts, stations: &TableLay
                 series.push(Series::new(label, t.chart_range("y")?, t.chart_range(key)?, Style::Dashed, PALETTE[4 + j]));
             }
         }
-        let chart = scatter(&format!("{title}: sized vs as-designed vs thesis"), "y [m]", "thickness [mm]", &series, Limits { y_min: Some(0.0), ..Limits::default() });
-        ws.insert_chart_with_offset(row, 1, &chart, 740 * i as u32, 0)?;
+        let chart = scatter(&format!("{title}: sized vs as-designed vs thesis"), "y [m]", "thickness [mm]", &series, Limits { y_min: Some(0.0), ..span_axis(ac) });
+        ws.insert_chart(row + 22 * i as u32, 1, &chart)?;
     }
     Ok(())
 }
 
-/// Smallest margin of each sized component along the span.
-fn margin_chart(ws: &mut Worksheet, lay: &SizingLayouts) -> Result<(), XlsxError> {
+/// Smallest margin of each component along the span, sized (solid) and as designed (dashed).
+fn margin_chart(ws: &mut Worksheet, ac: &Aircraft, lay: &SizingLayouts) -> Result<(), XlsxError> {
     let m = &lay.margins;
     let y = m.chart_range("y")?;
     let mut series = Vec::new();
     for (i, (key, name)) in sizing_sheet::COMPONENTS.iter().enumerate() {
-        series.push(Series::new(&format!("{name} (sized)"), y.clone(), m.chart_range(&format!("MS_min_{key}"))?, Style::Line, PALETTE[i]));
+        series.push(Series::new(&format!("{name}, sized"), y.clone(), m.chart_range(&format!("MS_min_{key}"))?, Style::Line, PALETTE[i]));
     }
-    let chart = scatter("Smallest margin of safety of each sized component (axis clipped at 2)", "y [m]", "MS [-]", &series, Limits { y_min: Some(-0.1), y_max: Some(2.0), ..Limits::default() });
+    for (i, (key, name)) in sizing_sheet::COMPONENTS.iter().enumerate() {
+        if m.col(&format!("MS_design_min_{key}")).is_some() {
+            series.push(Series::new(&format!("{name}, as designed"), y.clone(), m.chart_range(&format!("MS_design_min_{key}"))?, Style::Dashed, PALETTE[i]));
+        }
+    }
+    let limits = Limits { y_min: Some(-1.0), y_max: Some(2.0), y_major: Some(0.5), ..span_axis(ac) };
+    let chart = scatter("Smallest margin of safety of each component (MS axis clipped to −1…2)", "y [m]", "MS [-]", &series, limits);
     ws.insert_chart(m.row(m.n_rows) + 2, 1, &chart)?;
     Ok(())
 }

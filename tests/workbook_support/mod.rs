@@ -25,20 +25,26 @@ pub fn size_baruna(dir: &Path, thesis: bool) -> (PathBuf, PathBuf) {
 
 /// As [`size_baruna`], with `--quirk` assignments (method baruna-thesis).
 pub fn size_baruna_with(dir: &Path, thesis: bool, quirks: &[&str]) -> (PathBuf, PathBuf) {
+    size_input(Path::new(BARUNA), dir, thesis, quirks, None)
+}
+
+/// `wingbox size INPUT` into `dir` with the given method, quirks and cases; returns (workbook, json).
+pub fn size_input(input: &Path, dir: &Path, thesis: bool, quirks: &[&str], cases: Option<wingbox::cli::CasesArg>) -> (PathBuf, PathBuf) {
     std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).expect("cd to the package root");
+    let base = if input == Path::new(BARUNA) { "baruna".to_string() } else { input.file_stem().unwrap().to_string_lossy().to_string() };
     let stem = match (thesis, quirks.is_empty()) {
-        (false, _) => "baruna-standard".to_string(),
-        (true, true) => "baruna-thesis".to_string(),
-        (true, false) => format!("baruna-thesis-{}", quirks.join("-").replace('=', "_")),
+        (false, _) => format!("{base}-standard"),
+        (true, true) => format!("{base}-thesis"),
+        (true, false) => format!("{base}-thesis-{}", quirks.join("-").replace('=', "_")),
     };
     let (xlsx, json) = (dir.join(format!("{stem}.xlsx")), dir.join(format!("{stem}.json")));
     let opts = wingbox::commands::size::SizeOptions {
-        input: PathBuf::from(BARUNA),
+        input: input.to_path_buf(),
         output: Some(xlsx.clone()),
         json: Some(json.clone()),
         method: Some(if thesis { wingbox::cli::MethodArg::BarunaThesis } else { wingbox::cli::MethodArg::Standard }),
         quirks: quirks.iter().map(|q| q.to_string()).collect(),
-        cases: None,
+        cases,
         check_design: false,
         quiet: true,
         beam_export: None,
@@ -119,8 +125,10 @@ impl Recalc {
             self.failures.len()
         )
     }
-    /// Compare one cached cell with its recomputed value.
-    pub fn compare(&mut self, at: String, cached: &Data, computed: Computed, rel_tol: f64) {
+    /// Compare one cached cell with its recomputed value. A margin of safety MS = ratio − 1
+    /// (`margin`) is compared on its ratio 1 + MS, which is what a formula computes to 1e-16:
+    /// near MS = 0 the difference itself has no relative precision.
+    pub fn compare(&mut self, at: String, cached: &Data, computed: Computed, rel_tol: f64, margin: bool) {
         self.formulas += 1;
         let cached_text = match cached {
             Data::Empty => Some(String::new()),
@@ -130,7 +138,7 @@ impl Recalc {
         match (cached, &computed) {
             (Data::Float(a), Computed::Number(b)) => {
                 self.numbers += 1;
-                let rel = wingbox::report::diff::relative_difference(*a, *b);
+                let rel = if margin { wingbox::report::diff::relative_difference(1.0 + *a, 1.0 + *b) } else { wingbox::report::diff::relative_difference(*a, *b) };
                 if rel > self.max_rel {
                     self.max_rel = rel;
                     self.worst = at.clone();
@@ -161,7 +169,9 @@ pub fn ironcalc_recalc(path: &Path, rel_tol: f64) -> Recalc {
     model.evaluate();
     let names = model.workbook.get_worksheet_names();
     let mut out = Recalc::default();
-    for c in read_cells(path).into_iter().filter(|c| !c.formula.is_empty()) {
+    let cells = read_cells(path);
+    let margins = margin_cells(&cells);
+    for c in cells.into_iter().filter(|c| !c.formula.is_empty()) {
         let idx = names.iter().position(|n| *n == c.sheet).expect("sheet in IronCalc") as u32;
         let v = model.get_cell_value_by_index(idx, c.row as i32 + 1, c.col as i32 + 1).expect("cell value");
         let computed = match v {
@@ -170,7 +180,31 @@ pub fn ironcalc_recalc(path: &Path, rel_tol: f64) -> Recalc {
             CellValue::Boolean(b) => Computed::Bool(b),
             CellValue::None => Computed::Text(String::new()),
         };
-        out.compare(cell_ref(&c.sheet, c.row, c.col), &c.value, computed, rel_tol);
+        let margin = margins.contains(&(c.sheet.clone(), c.row, c.col));
+        out.compare(cell_ref(&c.sheet, c.row, c.col), &c.value, computed, rel_tol, margin);
+    }
+    out
+}
+
+/// The cells holding a margin of safety: the numbers below a header `MS…` in its column.
+pub fn margin_cells(cells: &[ReadCell]) -> std::collections::HashSet<(String, u32, u32)> {
+    let mut by_col: std::collections::BTreeMap<(String, u32), Vec<&ReadCell>> = Default::default();
+    for c in cells {
+        by_col.entry((c.sheet.clone(), c.col)).or_default().push(c);
+    }
+    let mut out = std::collections::HashSet::new();
+    for ((sheet, col), mut v) in by_col {
+        v.sort_by_key(|c| c.row);
+        let mut in_margins = false;
+        for c in v {
+            match &c.value {
+                Data::String(s) if c.formula.is_empty() => in_margins = s.starts_with("MS"),
+                _ if in_margins => {
+                    out.insert((sheet.clone(), c.row, col));
+                }
+                _ => {}
+            }
+        }
     }
     out
 }
