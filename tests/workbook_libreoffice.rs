@@ -65,9 +65,9 @@ fn check(stem: &str, bytes: Vec<u8>) {
             Some(Data::Float(b)) => {
                 numbers += 1;
                 formulas += usize::from(!c.formula.is_empty());
-                // a margin MS = ratio − 1 is compared on its ratio (see workbook_support::Recalc::compare)
+                // a margin MS = ratio − 1 is compared relative to max(|MS|, 1) (workbook_support::margin_difference)
                 let rel = if margins.contains(&(c.sheet.clone(), c.row, c.col)) {
-                    wingbox::report::diff::relative_difference(1.0 + a, 1.0 + *b)
+                    margin_difference(a, *b)
                 } else {
                     wingbox::report::diff::relative_difference(a, *b)
                 };

@@ -126,8 +126,7 @@ impl Recalc {
         )
     }
     /// Compare one cached cell with its recomputed value. A margin of safety MS = ratio − 1
-    /// (`margin`) is compared on its ratio 1 + MS, which is what a formula computes to 1e-16:
-    /// near MS = 0 the difference itself has no relative precision.
+    /// (`margin`) is compared with [`margin_difference`].
     pub fn compare(&mut self, at: String, cached: &Data, computed: Computed, rel_tol: f64, margin: bool) {
         self.formulas += 1;
         let cached_text = match cached {
@@ -138,7 +137,7 @@ impl Recalc {
         match (cached, &computed) {
             (Data::Float(a), Computed::Number(b)) => {
                 self.numbers += 1;
-                let rel = if margin { wingbox::report::diff::relative_difference(1.0 + *a, 1.0 + *b) } else { wingbox::report::diff::relative_difference(*a, *b) };
+                let rel = if margin { margin_difference(*a, *b) } else { wingbox::report::diff::relative_difference(*a, *b) };
                 if rel > self.max_rel {
                     self.max_rel = rel;
                     self.worst = at.clone();
@@ -184,6 +183,14 @@ pub fn ironcalc_recalc(path: &Path, rel_tol: f64) -> Recalc {
         out.compare(cell_ref(&c.sheet, c.row, c.col), &c.value, computed, rel_tol, margin);
     }
     out
+}
+
+/// Difference of two margins of safety MS = allowable/applied − 1 relative to
+/// max(|a|, |b|, 1): a margin is a ratio less one, known to a fixed absolute precision near
+/// MS = 0 (an exactly sized thickness has MS ≈ 1e-12 in either engine) and near MS = −1, and
+/// to a relative one when large.
+pub fn margin_difference(a: f64, b: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs()).max(1.0)
 }
 
 /// The cells holding a margin of safety: the numbers below a header `MS…` in its column.
