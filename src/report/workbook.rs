@@ -611,13 +611,15 @@ fn span_axis(ac: &Aircraft) -> Limits {
     Limits { x_min: Some(0.0), x_max: Some(ac.semi_span_m()), ..Limits::default() }
 }
 
-/// Covers, webs and ribs: sized vs as-designed vs thesis thickness against y, stacked below
-/// the Sizing table (so they print on its first page column).
+/// Covers, webs and ribs: sized vs as-designed vs thesis thickness against y, below the
+/// Sizing table after a page break (two side by side, the third below, so they print on one
+/// page).
 fn thickness_charts(ws: &mut Worksheet, ac: &Aircraft, lay: &SizingLayouts, stations: &TableLayout, thesis: Option<&TableLayout>) -> Result<(), XlsxError> {
     let sz = &lay.sizing;
     let y = sz.chart_range("y")?;
     let yi = stations.chart_range("y")?;
     let row = sz.row(sz.n_rows) + 2;
+    ws.set_page_breaks(&[row - 1])?;
     let groups: [(&str, &[(&str, &str)], &[(&str, &str)]); 3] = [
         ("Cover skins", &[("t_skin_upper", "upper"), ("t_skin_lower", "lower")], &[("t_skin", "thesis skin (eq 3.4)")]),
         ("Spar webs", &[("t_web_front", "front"), ("t_web_rear", "rear")], &[("t_front", "thesis front (eq 3.9)"), ("t_rear", "thesis rear (eq 3.9)")]),
@@ -637,7 +639,7 @@ fn thickness_charts(ws: &mut Worksheet, ac: &Aircraft, lay: &SizingLayouts, stat
             }
         }
         let chart = scatter(&format!("{title}: sized vs as-designed vs thesis"), "y [m]", "thickness [mm]", &series, Limits { y_min: Some(0.0), ..span_axis(ac) });
-        ws.insert_chart(row + 22 * i as u32, 1, &chart)?;
+        ws.insert_chart_with_offset(row + 22 * (i as u32 / 2), 1, &chart, 740 * (i as u32 % 2), 0)?;
     }
     Ok(())
 }
