@@ -28,6 +28,7 @@ pub struct DiffArgs<'a> {
 }
 
 /// Run `wingbox diff`; returns 0 (equal), 1 (different) or 2 (unreadable file).
+#[allow(clippy::result_large_err)] // the crate's error type, shared by every verb
 pub fn run(args: DiffArgs) -> Result<i32> {
     for (name, v) in [("--rel-tol", args.rel_tol), ("--abs-tol", args.abs_tol)] {
         if !(v.is_finite() && v >= 0.0) {

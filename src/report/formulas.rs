@@ -235,6 +235,7 @@ impl<'a> Spec<'a> {
 
 /// Write a table of [`Spec`] columns with its header on sheet row `row0`, from column `col0`;
 /// returns its layout (for references from other tables).
+#[allow(clippy::too_many_arguments)]
 pub fn write_formula_table(
     ws: &mut Worksheet,
     fm: &Formats,

@@ -191,7 +191,7 @@ fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxErr
             move |s| r.loads.cases[q[s].1].v_n[s] * 1e-3,
         ));
         specs.push(Spec::formula_rows(
-            Column::new(&format!("T_{side}"), "kN m", F::Grouped(3), &format!("Ultimate torque of the same case (link to Loads)")).link(),
+            Column::new(&format!("T_{side}"), "kN m", F::Grouped(3), "Ultimate torque of the same case (link to Loads)").link(),
             move |s| format!("{{Loads!T@={}}}", load_row(q[s].1, s)),
             move |s| r.loads.cases[q[s].1].t_nm[s] * 1e-3,
         ));
@@ -264,7 +264,7 @@ fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxErr
                             format!("{name} needed for tension yield at limit load (14 CFR 25.305(a)): N/(SF t_e) ≤ Fty → t = max(N/SF/Fty − A_st/b_st, 0)"),
                             format!("MAX({{{nt}}}*1000/safety_factor/Fty_skin-smeared_stringer,0)*1000"),
                         ),
-                        _ => (format!("Minimum skin gauge"), "min_gauge_skin*1000".to_string()),
+                        _ => ("Minimum skin gauge".to_string(), "min_gauge_skin*1000".to_string()),
                     };
                     specs.push(Spec::formula(Column::new(&k, "mm", F::Fixed(3), &note), template, move |s| required(comp, s, crit) * 1e3));
                     crit_keys.push((k, crit.name()));

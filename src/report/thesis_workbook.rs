@@ -44,8 +44,8 @@ pub fn thesis_workbook(
     let fm = Formats::default();
 
     let mut ws = new_sheet("Summary")?;
-    ws.write_string_with_format(0, 0, &format!("{name} — method baruna-thesis (the thesis spreadsheet, recomputed)"), &fm.title)?;
-    ws.write_string(1, 0, &format!("input: {input}"))?;
+    ws.write_string_with_format(0, 0, format!("{name} — method baruna-thesis (the thesis spreadsheet, recomputed)"), &fm.title)?;
+    ws.write_string(1, 0, format!("input: {input}"))?;
     ws.write_string_with_format(2, 0, LEGEND, &fm.remark)?;
     let quirks: Vec<(String, String, String)> = Quirk::ALL.iter().map(|q| (q.name().to_string(), sheet.quirks.value_name(*q).to_string(), q.description())).collect();
     let cols = [
@@ -538,7 +538,8 @@ fn quirk_summary(q: &Quirks) -> String {
 /// Charts of the D tables against η.
 fn table_charts(ws: &mut Worksheet, table: Table, t: &TableLayout) -> Result<(), XlsxError> {
     let eta = t.chart_range("eta")?;
-    let charts: Vec<(&str, &str, Vec<(&str, &str)>)> = match table {
+    type Chart<'a> = (&'a str, &'a str, Vec<(&'a str, &'a str)>);
+    let charts: Vec<Chart> = match table {
         Table::D1 => vec![
             ("Combined shear force", "V [N]", vec![("shear_n", "Combined Shear Force")]),
             ("Combined bending moment", "M [N m]", vec![("bending_nm", "Combined Bending Moment")]),

@@ -187,7 +187,7 @@ pub fn canary_sheet() -> Result<Worksheet, XlsxError> {
 pub const LEGEND: &str = "Cells: blue = input value as read or computed by an earlier stage; green = link to another sheet; black = live formula (cached with wingbox's value). Hover a header for its meaning, formula and source.";
 
 fn summary_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult, input: &str, lay: &SizingLayouts) -> Result<(), XlsxError> {
-    ws.write_string_with_format(0, 0, &format!("{} — wing-box sizing, method standard", ac.name), &fm.title)?;
+    ws.write_string_with_format(0, 0, format!("{} — wing-box sizing, method standard", ac.name), &fm.title)?;
     ws.write_string_with_format(1, 0, LEGEND, &fm.remark)?;
     let mass = &lay.mass_totals;
     let link = |key: &str| -> Result<Value, XlsxError> {
@@ -620,7 +620,8 @@ fn thickness_charts(ws: &mut Worksheet, ac: &Aircraft, lay: &SizingLayouts, stat
     let yi = stations.chart_range("y")?;
     let row = sz.row(sz.n_rows) + 2;
     ws.set_page_breaks(&[row - 1])?;
-    let groups: [(&str, &[(&str, &str)], &[(&str, &str)]); 3] = [
+    type Group<'a> = (&'a str, &'a [(&'a str, &'a str)], &'a [(&'a str, &'a str)]);
+    let groups: [Group; 3] = [
         ("Cover skins", &[("t_skin_upper", "upper"), ("t_skin_lower", "lower")], &[("t_skin", "thesis skin (eq 3.4)")]),
         ("Spar webs", &[("t_web_front", "front"), ("t_web_rear", "rear")], &[("t_front", "thesis front (eq 3.9)"), ("t_rear", "thesis rear (eq 3.9)")]),
         ("Ribs", &[("t_rib", "rib")], &[("t_rib", "thesis rib (eq 3.13)")]),
