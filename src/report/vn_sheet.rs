@@ -21,6 +21,7 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
     let opt = |v: Option<f64>| -> Value { v.into() };
     let mut specs: Vec<Spec> = vec![
         Spec::value(Column::new("mass_case", "", F::General, "Mass case").input(), |i| d[i].mass_case.clone().into()),
+        Spec::value(Column::new("mass_case_index", "-", F::Fixed(0), "Index of the mass case in the MassCases table (0 = first)").input(), |i| (d[i].mass_case_index as f64).into()),
         Spec::value(Column::new("altitude", "m", F::Fixed(0), "Geopotential altitude (ISA)").input(), |i| d[i].altitude_m.into()),
         Spec::value(Column::new("mass", "kg", F::Grouped(1), "Aircraft mass of the mass case").input(), |i| d[i].mass_kg.into()),
         Spec::formula(Column::new("weight", "N", F::Grouped(1), "W = m g0, g0 = 9.80665 m/s²"), "{mass}*9.80665", |i| d[i].weight_n),
@@ -66,7 +67,7 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
         let num = move |i: usize, pick: fn(&crate::envelope::tuned_gust::TunedGust) -> f64| -> Value { get(&d[i]).map(pick).into() };
         specs.push(Spec::value(col("uref", "m/s", F::Fixed(4), format!("Tuned discrete gust at {up} (14 CFR 25.341(a)): reference gust velocity Uref at this altitude (half at VD), EAS; empty for gust_method = pratt")), move |i| num(i, |t| t.uref_eas_mps)));
         specs.push(Spec::value(col("fg", "-", F::Fixed(4), format!("Flight profile alleviation factor Fg at {up} (25.341(a)(6))")), move |i| num(i, |t| t.fg)));
-        specs.push(Spec::value(col("h", "m", F::Fixed(2), format!("Tuned gust gradient H at {up}: the H in 9..107 m giving the largest response")), move |i| num(i, |t| t.h_tuned_m)));
+        specs.push(Spec::value(col("h_tuned", "m", F::Fixed(2), format!("Tuned gust gradient H at {up}: the H in 9..107 m giving the largest response")), move |i| num(i, |t| t.h_tuned_m)));
         specs.push(Spec::value(col("uds", "m/s", F::Fixed(4), format!("Design gust velocity Uds = Uref Fg (H/107)^(1/6) of the tuned gradient at {up}, EAS")), move |i| num(i, |t| t.uds_eas_mps)));
         specs.push(Spec::value(col("dn", "-", F::Fixed(4), format!("Load-factor increment max |Δn(t)| of the tuned 1−cos gust at {up} (Wagner/Küssner plunge response); cases 1 ± Δn")), move |i| num(i, |t| t.delta_n)));
         specs.push(Spec::value(col("dn_sharp", "-", F::Fixed(4), format!("Quasi-steady sharp-edged increment ρ0 Uds V a/(2 W/S) of the tuned Uds at {up}")), move |i| num(i, |t| t.dn_sharp)));
