@@ -563,7 +563,7 @@ fn table_charts(ws: &mut Worksheet, table: Table, t: &TableLayout) -> Result<(),
             .enumerate()
             .map(|(j, (key, label))| t.chart_range(key).map(|r| Series::new(label, eta.clone(), r, if j == 0 { Style::Line } else { Style::Dashed }, PALETTE[j])))
             .collect::<Result<_, _>>()?;
-        let chart = scatter(&format!("{table:?}: {title}"), "η [-]", y, &s, Limits::default());
+        let chart = scatter(&format!("{table:?}: {title}"), "η [-]", y, &s, Limits { x_min: Some(0.0), x_max: Some(1.0), ..Limits::default() });
         ws.insert_chart(4 + 22 * i as u32, col, &chart)?;
     }
     Ok(())
