@@ -1,6 +1,7 @@
 //! One module per verb: read the input, run the stages, write the outputs, return the exit code.
 
 pub mod convert;
+pub mod diff;
 pub mod gust;
 pub mod import;
 pub mod init;
@@ -52,6 +53,9 @@ pub fn run(cli: Cli) -> Result<i32> {
         }
         Command::Convert { input, output } => convert::run(&input, &output),
         Command::Vn { input, output } => vn::run(&input, output.as_deref()),
+        Command::Diff { a, b, rel_tol, abs_tol, sheet, max, no_formulas } => {
+            diff::run(diff::DiffArgs { a: &a, b: &b, rel_tol, abs_tol, sheet, max, no_formulas })
+        }
         Command::Gust { input, output } => gust::run(&input, output.as_deref()),
     }
 }

@@ -108,7 +108,7 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
         let quirks = Quirks::from_assignments(&opts.quirks).map_err(|e| Error::Usage(format!("--quirk: {e}")))?;
         let sheet = baruna_thesis::compute(legacy, &quirks).map_err(|e| Error::Model(format!("method baruna-thesis: {e}")))?;
         let rows = comparison.unwrap_or_default();
-        let book = report::thesis_workbook::thesis_workbook(&ac.name, &input_name, legacy, &sheet, &rows);
+        let book = report::thesis_workbook::thesis_workbook(&ac.name, &input_name, legacy, &sheet, &rows, false);
         let written = write_outputs(&opts, book, || report::json::thesis_document(&ac, &sheet, &rows, &ac.warnings))?;
         if !opts.quiet {
             print!("{}", report::summary::thesis_summary(&ac, &sheet, &rows, &input_name, &written));
@@ -138,7 +138,16 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
     if let Some(dir) = &opts.beam_export {
         write_beam_exports(dir, &ac, &structure, &opts.input)?;
     }
-    let extras = report::workbook::Extras { comparison: comparison.as_deref() };
+    let printed = match &bundle.legacy {
+        Some(legacy) => Some(baruna_thesis::compute(legacy, &Quirks::all_on()).map_err(|e| Error::Model(format!("method baruna-thesis: {e}")))?),
+        None => None,
+    };
+    let extras = report::workbook::Extras {
+        comparison: comparison.as_deref(),
+        vn: envelope.as_ref().map(|e| e.diagrams.as_slice()),
+        thesis: bundle.legacy.as_ref().zip(printed.as_ref()),
+        recalc_canary: false,
+    };
     let book = report::workbook::standard_workbook(&ac, &result, &input_name, &extras);
     let written = write_outputs(&opts, book, || {
         let vn = envelope.as_ref().and_then(|e| serde_json::to_value(&e.diagrams).ok()).unwrap_or(serde_json::Value::Array(vec![]));
