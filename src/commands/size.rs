@@ -146,6 +146,8 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
         comparison: comparison.as_deref(),
         vn: envelope.as_ref().map(|e| e.diagrams.as_slice()),
         thesis: bundle.legacy.as_ref().zip(printed.as_ref()),
+        structure: Some(&structure),
+        iteration: history.as_ref().map(|(h, c)| (h.as_slice(), *c)),
         recalc_canary: false,
     };
     let book = report::workbook::standard_workbook(&ac, &result, &input_name, &extras);

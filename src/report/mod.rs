@@ -11,6 +11,7 @@ pub mod json;
 pub mod method_sheet;
 pub mod sheet;
 pub mod sizing_sheet;
+pub mod stiffness_sheet;
 pub mod summary;
 pub mod thesis_workbook;
 pub mod vn_sheet;

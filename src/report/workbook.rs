@@ -50,6 +50,10 @@ pub struct Extras<'a> {
     /// The thesis sheet as printed (all quirks on) with its inputs, for the charts that show
     /// the legacy values against η·b/2.
     pub thesis: Option<(&'a LegacyInputs, &'a ThesisSheet)>,
+    /// The structure stage (stiffness, deflection, frequencies): a `Stiffness` sheet.
+    pub structure: Option<&'a crate::methods::structure::StructureResult>,
+    /// The mass-iteration history and whether it converged (on the `Mass` sheet).
+    pub iteration: Option<(&'a [crate::methods::iterate::IterationStep], bool)>,
     /// Add a `Canary` sheet with a formula whose cached result is deliberately wrong (1+1
     /// cached as 999), so an independent recalculation can prove it really recalculated.
     /// Only for copies made for that check; `wingbox size` never sets it.
@@ -81,6 +85,9 @@ pub fn defined_names() -> Vec<(String, String)> {
         ("gauges_skin", "standard skin gauges [m] (only when given)"),
         ("gauges_web", "standard web gauges [m] (only when given)"),
         ("gauges_rib", "standard rib gauges [m] (only when given)"),
+        ("mass_factor_covers", "non-optimum mass factor of the covers [-]"),
+        ("mass_factor_webs", "non-optimum mass factor of the webs [-]"),
+        ("mass_factor_ribs", "non-optimum mass factor of the ribs [-]"),
     ]
     .iter()
     .map(|(n, d)| (n.to_string(), d.to_string()))
@@ -145,6 +152,23 @@ pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str, extras:
     envelope_charts(&mut envelope, ac, &envelope_layout, thesis_layout.as_ref())?;
     thickness_charts(&mut sizing, ac, &lay, &stations, thesis_layout.as_ref())?;
     margin_chart(&mut margins, ac, &lay)?;
+    crate::report::stiffness_sheet::factored_mass_row(&mut mass, &fm, ac, r.sizing.mass.factored_wing_kg, &lay.mass_totals)?;
+    let iteration = match extras.iteration {
+        Some((h, converged)) => {
+            let mut ws = new_sheet("Iteration")?;
+            crate::report::stiffness_sheet::iteration_sheet(&mut ws, &fm, h, converged)?;
+            Some(ws)
+        }
+        None => None,
+    };
+    let stiffness = match extras.structure {
+        Some(s) => {
+            let mut ws = new_sheet("Stiffness")?;
+            crate::report::stiffness_sheet::stiffness_sheet(&mut ws, &fm, ac, s)?;
+            Some(ws)
+        }
+        None => None,
+    };
     let mut summary = new_sheet("Summary")?;
     summary_sheet(&mut summary, &fm, ac, r, input, &lay)?;
 
@@ -161,6 +185,12 @@ pub fn standard_workbook(ac: &Aircraft, r: &StandardResult, input: &str, extras:
     wb.push_worksheet(sizing);
     wb.push_worksheet(margins);
     wb.push_worksheet(mass);
+    if let Some(ws) = iteration {
+        wb.push_worksheet(ws);
+    }
+    if let Some(ws) = stiffness {
+        wb.push_worksheet(ws);
+    }
     if let Some((ws, _)) = method {
         wb.push_worksheet(ws);
     }
@@ -313,6 +343,9 @@ fn inputs_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft) -> Result<(Tabl
         named("min_gauge_skin", ac.min_gauge.skin_m, "m", "Minimum skin gauge"),
         named("min_gauge_web", ac.min_gauge.web_m, "m", "Minimum web gauge"),
         named("min_gauge_rib", ac.min_gauge.rib_m, "m", "Minimum rib gauge"),
+        named("mass_factor_covers", ac.mass_factors.covers, "-", "Non-optimum and secondary mass factor on the sized covers"),
+        named("mass_factor_webs", ac.mass_factors.webs, "-", "Non-optimum and secondary mass factor on the sized spar webs"),
+        named("mass_factor_ribs", ac.mass_factors.ribs, "-", "Non-optimum and secondary mass factor on the sized ribs"),
         p("wing_lift_fraction", ac.wing_lift_fraction, "-", "Share of n·W carried by the two wing panels"),
         p("lift_scaling", lift, "", "trim (cl·c scaled so 2∫l dy = n·W·fraction) or as-given (l = q c cl)"),
         p("cases", ac.cases_mode.name(), "", "generated, explicit or both"),

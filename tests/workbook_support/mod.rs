@@ -264,12 +264,15 @@ pub fn standard_with_canary() -> Vec<u8> {
     let ac = bundle.aircraft;
     let (env, cases) = wingbox::commands::load_cases(&ac).unwrap();
     let result = wingbox::methods::standard::run(&ac, cases).unwrap();
+    let structure = wingbox::methods::structure::analyse(&ac, &result).unwrap();
     let comparison = bundle.legacy.as_ref().map(|l| wingbox::methods::comparison::full_comparison(&ac, l).unwrap());
     let printed = bundle.legacy.as_ref().map(|l| compute(l, &Quirks::all_on()).unwrap());
     let extras = wingbox::report::workbook::Extras {
         comparison: comparison.as_deref(),
         vn: env.as_ref().map(|e| e.diagrams.as_slice()),
         thesis: bundle.legacy.as_ref().zip(printed.as_ref()),
+        structure: Some(&structure),
+        iteration: None,
         recalc_canary: true,
     };
     wingbox::report::workbook::standard_workbook(&ac, &result, BARUNA, &extras).unwrap()
