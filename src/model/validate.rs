@@ -235,9 +235,10 @@ pub fn validate(ac: &Aircraft, origin: &Origin) -> Result<Vec<String>, Error> {
 }
 
 /// How many load cases the envelope will generate at most (before explicit ones): per mass
-/// case and altitude PHAA, PLAA, NHAA, NLAA and up to six gust cases.
+/// case and altitude PHAA, PLAA, NHAA, NLAA(-VD) and the gust cases (Pratt at VB, VC, VD, tuned
+/// discrete gusts): 16 is an upper bound with room.
 pub fn generated_case_estimate(ac: &Aircraft) -> usize {
-    ac.mass_cases.len().saturating_mul(ac.altitudes_m.len().max(1)).saturating_mul(10)
+    ac.mass_cases.len().saturating_mul(ac.altitudes_m.len().max(1)).saturating_mul(16)
 }
 
 fn sizes(ac: &Aircraft, o: &Origin, f: &mut Findings) {
