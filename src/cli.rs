@@ -49,7 +49,12 @@ pub enum Command {
         /// Method (default: the Aircraft sheet's `method`, else standard).
         #[arg(long, value_enum)]
         method: Option<MethodArg>,
-        /// Turn a legacy-method quirk on or off: NAME=on|off (repeatable; see `wingbox quirks`).
+        /// Turn a legacy-method quirk on or off: NAME=on|off or NAME=<value> (repeatable; all=off
+        /// corrects every one). Switches: lever_arm, strip_width, moment_rule, root_row_duplicate,
+        /// tip_overrides, mass_distribution, wing_mass, fuel_section, n_precedence,
+        /// torque_integrated, torsion_flow, web_exponent, isp_formula, ultimate_factor,
+        /// flight_condition, lift_trim, fuel_mb_tip, inertia_half_rectangle, engine_n_squared
+        /// (`wingbox quirks` describes each).
         #[arg(long = "quirk", value_name = "NAME=on|off")]
         quirks: Vec<String>,
         /// Load cases (default: the Aircraft sheet's `cases`, else generated).
@@ -61,6 +66,19 @@ pub enum Command {
         /// Do not print the summary.
         #[arg(short, long)]
         quiet: bool,
+        /// Write the condensed beam of each mass case (CSV and NASTRAN bulk data) to this folder.
+        #[arg(long, value_name = "DIR")]
+        beam_export: Option<PathBuf>,
+        /// Iterate loads and wing mass: the structure mass in the loads becomes the sized box
+        /// (× mass factors) plus the Stations `nonstructural_mass`, until it settles.
+        #[arg(long)]
+        iterate: bool,
+        /// Relative wing-mass change at which the iteration stops.
+        #[arg(long, default_value_t = 1e-4)]
+        tolerance: f64,
+        /// Largest number of sizings of the iteration.
+        #[arg(long, default_value_t = 30)]
+        max_iterations: usize,
     },
     /// Size the full factorial of varied Aircraft parameters, one row per variant (CSV or xlsx).
     ///
@@ -83,8 +101,17 @@ pub enum Command {
         /// Size only variants K, K+N, K+2N, … (0-based), e.g. for cluster array jobs.
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
+        /// Iterate loads and wing mass for every variant, as `wingbox size --iterate`.
+        #[arg(long)]
+        iterate: bool,
+        /// Relative wing-mass change at which the iteration stops (with --iterate).
+        #[arg(long, default_value_t = 1e-4, requires = "iterate")]
+        tolerance: f64,
+        /// Largest number of sizings of the iteration (with --iterate).
+        #[arg(long, default_value_t = 30, requires = "iterate")]
+        max_iterations: usize,
         /// Join the CSV files of the shards of one sweep in variant order (with -o OUT.csv).
-        #[arg(long, num_args = 1.., value_name = "CSV", conflicts_with_all = ["input", "vary", "shard", "threads"])]
+        #[arg(long, num_args = 1.., value_name = "CSV", conflicts_with_all = ["input", "vary", "shard", "threads", "iterate"])]
         merge: Vec<PathBuf>,
         /// No progress bar and no summary.
         #[arg(short, long)]
@@ -103,12 +130,67 @@ pub enum Command {
         #[arg(short = 'o', long = "output")]
         output: Option<PathBuf>,
     },
+    /// Tune the 14 CFR 25.341(a) discrete gust: print Δn against the gust gradient H at VC and VD
+    /// per mass case and altitude, and write Δn(H) and Δn(t) as SVG.
+    Gust {
+        /// Aircraft workbook or CSV folder.
+        input: PathBuf,
+        /// SVG file (default outputs/<stem>-gust.svg).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+    },
     /// Write a folder of CSV sheets (Aircraft.csv, Stations.csv, …) as one input workbook.
     Convert {
         /// Folder of CSV files named after the sheets.
         input: PathBuf,
         /// Workbook to write.
         output: PathBuf,
+    },
+    /// Read a VSPAERO .lod, XFLR5, AVL strip-force, DegenGeom or airfoil file and write what it
+    /// holds as a Stations table (CSV, or a sheet of a workbook) for review.
+    Import {
+        /// The file.
+        input: PathBuf,
+        /// Case of a multi-case file: 1-based number, or alpha=…, mach=…, beta=….
+        #[arg(long)]
+        case: Option<String>,
+        /// Surface: number or name (VSPAERO component, XFLR5 wing, AVL surface, DegenGeom surface).
+        #[arg(long)]
+        surface: Option<String>,
+        /// Which half: auto, starboard or port.
+        #[arg(long)]
+        half: Option<String>,
+        /// Unit of the file's lengths when it has none (VSPAERO, AVL), e.g. ft.
+        #[arg(long)]
+        length_unit: Option<String>,
+        /// Output: a .csv file, or an .xlsx workbook (default: print the CSV).
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+    },
+    /// List the quirk switches of method baruna-thesis (for --quirk NAME=on|off).
+    Quirks,
+    /// Compare two workbooks cell by cell (values within tolerances, and formula texts); exit 0
+    /// when equal, 1 when they differ, 2 when a file cannot be read.
+    Diff {
+        /// First workbook (e.g. the golden file).
+        a: PathBuf,
+        /// Second workbook.
+        b: PathBuf,
+        /// Relative tolerance on numbers: |a − b| ≤ rel·max(|a|, |b|).
+        #[arg(long, default_value_t = 1e-9)]
+        rel_tol: f64,
+        /// Absolute tolerance on numbers.
+        #[arg(long, default_value_t = 0.0)]
+        abs_tol: f64,
+        /// Compare only this sheet.
+        #[arg(long)]
+        sheet: Option<String>,
+        /// Print at most N differences (the summary line counts them all).
+        #[arg(long, value_name = "N")]
+        max: Option<usize>,
+        /// Compare cached values only, not formula texts.
+        #[arg(long)]
+        no_formulas: bool,
     },
     /// Write the input template workbook.
     Init {

@@ -77,6 +77,16 @@ fn factorial_order_and_count() {
     assert!(wing[1] < wing[0]);
 }
 
+/// The text of number `key` of the top-level `mass` object of a `wingbox size` JSON, exactly
+/// as written (serde_json's default float parser is not correctly rounded, so values are
+/// compared as the shortest round-trip text both writers produce).
+fn mass_text(json: &str, key: &str) -> String {
+    let block = &json[json.find("\"mass\": {\n").expect("mass object")..];
+    let block = &block[..block.find("\"mass_factors\"").unwrap_or(block.len())];
+    let at = block.find(&format!("\"{key}\": ")).unwrap_or_else(|| panic!("no mass key {key}")) + key.len() + 4;
+    block[at..].split([',', '\n']).next().unwrap().trim().to_string()
+}
+
 #[test]
 fn a_single_variant_reproduces_wingbox_size() {
     let dir = tempfile::tempdir().unwrap();
@@ -84,14 +94,22 @@ fn a_single_variant_reproduces_wingbox_size() {
     let json = dir.path().join("size.json");
     let xlsx = dir.path().join("size.xlsx");
     ok(&["size", input.to_str().unwrap(), "-q", "-o", xlsx.to_str().unwrap(), "--json", json.to_str().unwrap()]);
-    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    // the input's own value of a parameter, and a value that is not in the sheet (a row is added)
+    let text = std::fs::read_to_string(&json).unwrap();
+    let doc: serde_json::Value = serde_json::from_str(&text).unwrap();
+    // in process, what `wingbox size` computes, bit for bit
+    let ac = wingbox::input::read_input(&input).unwrap().aircraft;
+    let (_env, cases) = wingbox::commands::load_cases(&ac).unwrap();
+    let r = wingbox::methods::standard::run(&ac, cases).unwrap();
+    let want = wingbox::sweep::Outcome::of(&ac, &r.cases, &r.sizing);
+    let m = want.min_margin.as_ref().unwrap();
+    // the input's own value of a parameter of each kind, and a value that is not in the sheet
     for vary in ["rib_pitch[mm]=600", "stringer_area[mm2]=60.975", "safety_factor=1.5", "front_spar=0.2", "zmo=20000"] {
-        let mut size_doc = doc.clone();
-        if vary.starts_with("zmo") {
-            // zmo is not in the Baruna sheet: size a copy that has it
-            size_doc = size_with_extra_row(dir.path(), "zmo", "20000", "m");
-        }
+        let (size_text, size_doc) = if vary.starts_with("zmo") {
+            // zmo is not in the Baruna sheet (a row is added): size a copy that has it
+            size_with_extra_row(dir.path(), "zmo", "20000", "m")
+        } else {
+            (text.clone(), doc.clone())
+        };
         let out = sweep_to(dir.path(), "one.csv", &["--vary", vary]);
         let (h, rows) = read_csv(&out);
         assert_eq!(rows.len(), 1, "{vary}");
@@ -104,55 +122,74 @@ fn a_single_variant_reproduces_wingbox_size() {
             ("ribs [kg]", "ribs"),
             ("half_wing [kg]", "half_wing"),
             ("wing [kg]", "wing"),
+            ("wing_factored [kg]", "factored_wing"),
         ] {
-            let a: f64 = r[col(&h, csv_key)].parse().unwrap();
-            let b = size_doc["mass"][json_key].as_f64().unwrap();
-            assert_eq!(a.to_bits(), b.to_bits(), "{vary}: {csv_key} {a} vs {b}");
+            assert_eq!(r[col(&h, csv_key)], mass_text(&size_text, json_key), "{vary}: {csv_key}");
+        }
+        if !vary.starts_with("zmo") {
+            let bits = |k: &str| r[col(&h, k)].parse::<f64>().unwrap().to_bits();
+            assert_eq!(bits("wing [kg]"), want.wing_kg.to_bits());
+            assert_eq!(bits("ms_min [-]"), m.value.to_bits(), "{vary}");
+            assert_eq!(r[col(&h, "ms_min_criterion")], m.criterion.key());
+            assert_eq!(Some(r[col(&h, "ms_min_case")].clone()), m.case);
+            assert_eq!(r[col(&h, "ms_min_component")], m.component);
+            assert_eq!(bits("ms_min_y [m]"), m.y_m.to_bits());
         }
         // the smallest margin over the components, as in the JSON margins of `wingbox size`
         let margins = &size_doc["sizing"]["margins"];
         let mut best: Option<(f64, String, String, String, f64)> = None;
         for comp in ["skin_upper", "skin_lower", "web_front", "web_rear", "rib"] {
-            let m = &margins[format!("t_{comp}")];
-            for (i, v) in m["min"].as_array().unwrap().iter().enumerate() {
+            let mj = &margins[format!("t_{comp}")];
+            for (i, v) in mj["min"].as_array().unwrap().iter().enumerate() {
                 if let Some(v) = v.as_f64() {
                     if best.as_ref().is_none_or(|b| v < b.0) {
-                        let crit = m["min_criterion"][i].as_str().unwrap().to_string();
-                        let case = m["min_case"][i].as_str().unwrap_or("").to_string();
+                        let crit = mj["min_criterion"][i].as_str().unwrap().to_string();
+                        let case = mj["min_case"][i].as_str().unwrap_or("").to_string();
                         best = Some((v, crit, case, comp.to_string(), size_doc["stations"][i]["y"].as_f64().unwrap()));
                     }
                 }
             }
         }
         let (ms, crit, case, comp, y) = best.unwrap();
-        assert_eq!(r[col(&h, "ms_min [-]")].parse::<f64>().unwrap().to_bits(), ms.to_bits(), "{vary}");
+        // both through serde_json's parser: the same text gives the same number
+        let ms_csv: f64 = serde_json::from_str(&r[col(&h, "ms_min [-]")]).unwrap();
+        assert_eq!(ms_csv.to_bits(), ms.to_bits(), "{vary}");
         // the CSV has the criterion key (rib_buckling), the JSON its name (rib buckling)
         let letters = |s: &str| s.chars().filter(|c| c.is_alphanumeric()).collect::<String>();
         assert_eq!(letters(&r[col(&h, "ms_min_criterion")]), letters(&crit), "{vary}");
         assert_eq!(r[col(&h, "ms_min_case")], case);
         assert_eq!(r[col(&h, "ms_min_component")], comp);
-        assert_eq!(r[col(&h, "ms_min_y [m]")].parse::<f64>().unwrap(), y);
+        let y_csv: f64 = serde_json::from_str(&r[col(&h, "ms_min_y [m]")]).unwrap();
+        assert_eq!(y_csv, y);
     }
 }
 
-/// `wingbox size` JSON of Baruna with one more Aircraft row (via a CSV folder copy).
-fn size_with_extra_row(dir: &Path, key: &str, value: &str, unit: &str) -> serde_json::Value {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna");
-    let copy = dir.join("baruna");
-    std::fs::create_dir_all(&copy).unwrap();
-    for e in std::fs::read_dir(&src).unwrap() {
-        let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "csv") {
-            std::fs::copy(&p, copy.join(p.file_name().unwrap())).unwrap();
+/// `wingbox size` JSON (text and parsed) of Baruna with one more Aircraft row (via a CSV
+/// folder copy).
+fn size_with_extra_row(dir: &Path, key: &str, value: &str, unit: &str) -> (String, serde_json::Value) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft");
+    let copy_csv = |from: &Path, to: &Path, ext: &str| {
+        std::fs::create_dir_all(to).unwrap();
+        for e in std::fs::read_dir(from).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == ext) {
+                std::fs::copy(&p, to.join(p.file_name().unwrap())).unwrap();
+            }
         }
-    }
+    };
+    let copy = dir.join("baruna");
+    copy_csv(&root.join("baruna"), &copy, "csv");
+    // the airfoil file the Aircraft sheet names, relative to the input's folder
+    copy_csv(&root.join("airfoils"), &dir.join("airfoils"), "dat");
     let ac = copy.join("Aircraft.csv");
     let mut text = std::fs::read_to_string(&ac).unwrap();
     text.push_str(&format!("{key},{value},{unit},added by the test\n"));
     std::fs::write(&ac, text).unwrap();
     let json = dir.join("extra.json");
     ok(&["size", copy.to_str().unwrap(), "-q", "-o", dir.join("extra.xlsx").to_str().unwrap(), "--json", json.to_str().unwrap()]);
-    serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap()
+    let text = std::fs::read_to_string(&json).unwrap();
+    let doc = serde_json::from_str(&text).unwrap();
+    (text, doc)
 }
 
 /// A sweep over every kind of parameter (rebuilt geometry, safety factor, sizing-only values,
@@ -303,4 +340,25 @@ fn workbook_output_has_rows_a_chart_and_the_lightest_variant() {
     // identical bytes for identical inputs
     let again = sweep_to(dir.path(), "t.xlsx", &vary);
     assert!(std::fs::read(&again).unwrap() == bytes);
+}
+
+#[test]
+fn a_single_iterated_variant_reproduces_wingbox_size_iterate() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = baruna();
+    let json = dir.path().join("size.json");
+    let xlsx = dir.path().join("size.xlsx");
+    ok(&["size", input.to_str().unwrap(), "-q", "--iterate", "-o", xlsx.to_str().unwrap(), "--json", json.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&json).unwrap();
+    let doc: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let out = sweep_to(dir.path(), "it.csv", &["--vary", "rib_pitch[mm]=600", "--iterate"]);
+    let csv_text = std::fs::read_to_string(&out).unwrap();
+    assert!(csv_text.lines().next().unwrap().contains("| iterate tolerance 0.0001 max 30 |"));
+    let (h, rows) = read_csv(&out);
+    let r = &rows[0];
+    for (csv_key, json_key) in [("wing [kg]", "wing"), ("wing_factored [kg]", "factored_wing"), ("ribs [kg]", "ribs"), ("upper_cover [kg]", "upper_cover")] {
+        assert_eq!(r[col(&h, csv_key)], mass_text(&text, json_key), "{csv_key}");
+    }
+    assert_eq!(r[col(&h, "converged")], "true");
+    assert_eq!(r[col(&h, "iterations")].parse::<usize>().unwrap(), doc["iteration"]["history"].as_array().unwrap().len());
 }

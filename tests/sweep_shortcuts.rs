@@ -5,6 +5,7 @@
 
 use std::path::Path;
 
+use wingbox::methods::iterate::IterationSettings;
 use wingbox::sweep::{self, Evaluator, Row, RowSink, Shard, SweepError, SweepSpec, Vary};
 
 struct Collect(Vec<Row>);
@@ -15,11 +16,15 @@ impl RowSink for Collect {
     }
 }
 
-fn evaluator(varies: &[&str]) -> Evaluator {
+fn evaluator_with(varies: &[&str], iterate: Option<IterationSettings>) -> Evaluator {
     let input = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna.xlsx");
     let sheets = wingbox::input::sheets::read_sheets(&input).unwrap();
     let spec = SweepSpec::new(varies.iter().map(|v| Vary::parse(v).unwrap()).collect(), false).unwrap();
-    Evaluator::new(spec, sheets, "baruna").unwrap()
+    Evaluator::new(spec, sheets, "baruna", input.parent().unwrap(), iterate).unwrap()
+}
+
+fn evaluator(varies: &[&str]) -> Evaluator {
+    evaluator_with(varies, None)
 }
 
 #[test]
@@ -40,13 +45,16 @@ fn every_single_field_parameter_matches_a_full_rebuild() {
         "rib_material=AL7075-T6,AL2024-T3",
         "stringer_material=AL2024-T3,Ti-6Al-4V",
         "safety_factor=1.8,0.5",
+        "mass_factor_covers=1.0,1.2",
+        "mass_factor_ribs=1.5",
     ];
     for key in keys {
-        // with a rebuilt parameter (the rear spar moves the box and the depths) around it
-        let ev = if key.starts_with("safety_factor") {
-            evaluator(&["rear_spar=0.6,0.65", key])
-        } else {
+        // with a rebuilt parameter (the rear spar moves the box and the depths) around it,
+        // and for a few, the safety factor (which the loads read) after it
+        let ev = if ["rib_pitch", "skin_material", "min_gauge_web"].iter().any(|k| key.starts_with(k)) {
             evaluator(&["rear_spar=0.6,0.65", key, "safety_factor=1.5,1.7"])
+        } else {
+            evaluator(&["rear_spar=0.6,0.65", key])
         };
         let mut run_rows = Collect(Vec::new());
         sweep::run(&ev, Shard::all(), &mut run_rows, &mut |_| {}).unwrap();
@@ -85,4 +93,21 @@ fn rows_do_not_depend_on_chunks_or_threads() {
     for i in [0u64, 1, 801, 1023, 1024, 1603] {
         assert_eq!(one[i as usize], ev.row_without_shortcuts(i), "variant {i}");
     }
+}
+
+#[test]
+fn iterated_rows_match_the_iteration_without_shortcuts() {
+    let settings = IterationSettings { tolerance: 1e-4, max_iterations: 30 };
+    let ev = evaluator_with(&["rear_spar=0.6,0.65", "rib_pitch[mm]=500,700", "mass_factor_ribs=1.0,1.3"], Some(settings));
+    let mut rows = Collect(Vec::new());
+    sweep::run(&ev, Shard::all(), &mut rows, &mut |_| {}).unwrap();
+    for i in 0..ev.spec.total {
+        let reference = ev.row_without_shortcuts(i);
+        assert_eq!(rows.0[i as usize], reference, "variant {i}");
+        let o = reference.result.as_ref().unwrap();
+        assert!(o.iteration.is_some_and(|(n, c)| n >= 2 && c), "{:?}", o.iteration);
+    }
+    // the mass factor of the ribs changes the factored mass
+    let f = |i: usize| rows.0[i].result.as_ref().unwrap().factored_wing_kg;
+    assert_ne!(f(0), f(1));
 }

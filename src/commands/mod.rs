@@ -1,7 +1,11 @@
 //! One module per verb: read the input, run the stages, write the outputs, return the exit code.
 
 pub mod convert;
+pub mod diff;
+pub mod gust;
+pub mod import;
 pub mod init;
+pub mod quirks;
 pub mod size;
 pub mod sweep;
 pub mod validate;
@@ -20,6 +24,10 @@ pub fn load_cases(ac: &Aircraft) -> Result<(Option<Envelope>, Vec<LoadCase>)> {
         CasesMode::Explicit => None,
         _ => Some(envelope::build(ac).map_err(|e| Error::Model(format!("flight envelope: {e}")))?),
     };
+    if let Some(e) = &env {
+        // VS1 < VA ≤ VC < VD in every diagram (read_input ran it with cell locations already)
+        crate::model::validate::check_envelope(ac, e, &Default::default())?;
+    }
     let generated = env.as_ref().map(|e| e.cases.clone()).unwrap_or_default();
     Ok((env, select_cases(ac, ac.cases_mode, generated)))
 }
@@ -28,7 +36,7 @@ pub fn load_cases(ac: &Aircraft) -> Result<(Option<Envelope>, Vec<LoadCase>)> {
 /// (0, or 2 when `--check-design` finds a negative margin).
 pub fn run(cli: Cli) -> Result<i32> {
     match cli.command {
-        Command::Size { input, output, json, method, quirks, cases, check_design, quiet } => size::run(size::SizeOptions {
+        Command::Size { input, output, json, method, quirks, cases, check_design, quiet, beam_export, iterate, tolerance, max_iterations } => size::run(size::SizeOptions {
             input,
             output,
             json,
@@ -37,11 +45,34 @@ pub fn run(cli: Cli) -> Result<i32> {
             cases,
             check_design,
             quiet,
+            beam_export,
+            iterate,
+            iterate_tolerance: tolerance,
+            iterate_max: max_iterations,
         }),
-        Command::Sweep { input, vary, output, threads, shard, merge, quiet } => sweep::run(sweep::SweepOptions { input, vary, output, threads, shard, merge, quiet }),
+        Command::Sweep { input, vary, output, threads, shard, iterate, tolerance, max_iterations, merge, quiet } => {
+            sweep::run(sweep::SweepOptions {
+                input,
+                vary,
+                output,
+                threads,
+                shard,
+                iterate: iterate.then_some(crate::methods::iterate::IterationSettings { tolerance, max_iterations }),
+                merge,
+                quiet,
+            })
+        }
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),
+        Command::Quirks => quirks::run(),
+        Command::Import { input, case, surface, half, length_unit, output } => {
+            import::run(&import::ImportOptions { input, case, surface, half, length_unit, output })
+        }
         Command::Convert { input, output } => convert::run(&input, &output),
         Command::Vn { input, output } => vn::run(&input, output.as_deref()),
+        Command::Diff { a, b, rel_tol, abs_tol, sheet, max, no_formulas } => {
+            diff::run(diff::DiffArgs { a: &a, b: &b, rel_tol, abs_tol, sheet, max, no_formulas })
+        }
+        Command::Gust { input, output } => gust::run(&input, output.as_deref()),
     }
 }

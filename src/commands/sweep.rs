@@ -26,6 +26,8 @@ pub struct SweepOptions {
     pub threads: Option<usize>,
     /// `--shard K/N`.
     pub shard: Option<String>,
+    /// `--iterate` with its tolerance and most sizings.
+    pub iterate: Option<crate::methods::iterate::IterationSettings>,
     /// CSV files to merge.
     pub merge: Vec<PathBuf>,
     /// No progress bar, no summary.
@@ -187,27 +189,28 @@ pub fn run(opts: SweepOptions) -> Result<i32> {
     let threads = pool.current_num_threads();
     let sheets = crate::input::sheets::read_sheets(&input)?;
     let name = input.file_name().and_then(|n| n.to_str()).unwrap_or("input").to_string();
-    let definition = output::definition_line(&name, input_fingerprint(&input)?, &spec);
+    let definition = output::definition_line(&name, input_fingerprint(&input)?, &spec, opts.iterate);
     let stem = crate::input::aircraft::file_stem(&input);
+    let base_dir = crate::input::aircraft::base_dir(&input);
 
     let t_prepare = Instant::now();
-    let eval = pool.install(|| Evaluator::new(spec, sheets, &stem)).map_err(usage)?;
+    let eval = pool.install(|| Evaluator::new(spec, sheets, &stem, &base_dir, opts.iterate)).map_err(usage)?;
     let prepare_s = t_prepare.elapsed().as_secs_f64();
     let pb = progress_bar(rows, opts.quiet);
     let t_run = Instant::now();
     let summary: RunSummary = match format {
         Format::Csv => {
             let mut file = AtomicFile::create(&out, &[&input])?;
-            let mut sink = CsvSink::new(&mut file, &definition, shard, &eval.spec).map_err(|e| output_error(&out, e))?;
+            let mut sink = CsvSink::new(&mut file, &definition, shard, &eval).map_err(|e| output_error(&out, e))?;
             let s = pool.install(|| sweep::run(&eval, part, &mut sink, &mut |done| pb.set_position(done))).map_err(|e| output_error(&out, e))?;
             sink.finish().map_err(|e| output_error(&out, e))?;
             file.commit()?;
             s
         }
         Format::Xlsx => {
-            let mut sink = XlsxSink::new(&definition, shard, &eval.spec).map_err(|e| output_error(&out, e))?;
+            let mut sink = XlsxSink::new(&definition, shard, &eval).map_err(|e| output_error(&out, e))?;
             let s = pool.install(|| sweep::run(&eval, part, &mut sink, &mut |done| pb.set_position(done))).map_err(|e| output_error(&out, e))?;
-            let bytes = sink.finish(&eval.spec).map_err(|e| output_error(&out, e))?;
+            let bytes = sink.finish(&eval).map_err(|e| output_error(&out, e))?;
             crate::report::files::write_atomic(&out, &bytes, &[&input])?;
             s
         }
@@ -217,7 +220,11 @@ pub fn run(opts: SweepOptions) -> Result<i32> {
     if !opts.quiet {
         let spec = &eval.spec;
         let dims: Vec<String> = spec.varies.iter().map(|v| format!("{} ({})", v.text, v.len())).collect();
-        println!("wingbox {} sweep — {}, method standard", env!("CARGO_PKG_VERSION"), eval.base.name);
+        let how = match eval.iterate {
+            Some(s) => format!(", loads ↔ mass iterated (tolerance {}, at most {} sizings)", s.tolerance, s.max_iterations),
+            None => String::new(),
+        };
+        println!("wingbox {} sweep — {}, method standard{how}", env!("CARGO_PKG_VERSION"), eval.base.name);
         println!("varied: {}", dims.join(" × "));
         match shard {
             Some(s) => println!("variants: {} in the sweep; shard {}/{}: {} sized", spec.total, s.index, s.count, summary.rows),
@@ -245,7 +252,7 @@ fn output_error(out: &Path, e: SweepError) -> Error {
 }
 
 fn merge(opts: &SweepOptions) -> Result<i32> {
-    if opts.input.is_some() || !opts.vary.is_empty() || opts.shard.is_some() {
+    if opts.input.is_some() || !opts.vary.is_empty() || opts.shard.is_some() || opts.iterate.is_some() {
         return Err(Error::Usage("--merge takes only the shard CSV files and -o".into()));
     }
     let out = opts.output.clone().ok_or_else(|| Error::Usage("--merge needs -o OUT.csv".into()))?;

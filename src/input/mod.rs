@@ -1,17 +1,25 @@
 //! Readers: the aircraft workbook (calamine) or CSV folder, unit parsing, and the aerodynamic
 //! and geometry importers. Every error names the file, sheet, row and column (or line).
 
+pub mod aero;
 pub mod aircraft;
+pub mod airfoil;
+pub mod avl;
+pub mod degengeom;
+pub mod legacy;
 pub mod parameters;
 pub mod schema;
 pub mod sheets;
 pub mod table;
+pub mod text;
 pub mod units;
+pub mod vspaero;
+pub mod xflr5;
 
 use std::path::Path;
 
 use crate::error::Error;
-use crate::model::Aircraft;
+use crate::model::{validate, Aircraft};
 
 pub use sheets::SheetSet;
 
@@ -22,11 +30,55 @@ pub struct InputBundle {
     pub aircraft: Aircraft,
     /// The sheets as read.
     pub sheets: SheetSet,
+    /// The thesis workbook's inputs, when the input has `Legacy` sheets.
+    pub legacy: Option<crate::model::legacy::LegacyInputs>,
 }
 
-/// Read and check an aircraft workbook or CSV folder.
+/// Read and check an aircraft workbook or CSV folder: the sheets, the model built cell by
+/// cell, then the model-level checks of [`crate::model::validate`] (including the speed order
+/// of the flight envelope, when one is generated). Warnings land in `aircraft.warnings`.
 pub fn read_input(path: &Path) -> Result<InputBundle, Error> {
     let sheets = sheets::read_sheets(path)?;
-    let aircraft = aircraft::build_aircraft(&sheets, &aircraft::file_stem(path))?;
-    Ok(InputBundle { aircraft, sheets })
+    let aircraft = model_from_sheets(&sheets, &aircraft::file_stem(path), &aircraft::base_dir(path))?;
+    let legacy = legacy::read_legacy(&sheets)?;
+    Ok(InputBundle { aircraft, sheets, legacy })
+}
+
+/// The checked model of sheets already read: built cell by cell, then the model-level checks
+/// (and the envelope's speed order) of [`read_input`]. `stem` names the aircraft when the sheet
+/// gives no name; files the sheets name (aero_file, airfoil) are relative to `base_dir`.
+/// `wingbox sweep` builds each variant's model with it from sheets whose values it changed.
+pub fn model_from_sheets(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<Aircraft, Error> {
+    let mut aircraft = aircraft::build_aircraft(sheets, stem, base_dir)?;
+    let origin = origin_of(sheets);
+    let warnings = validate::validate(&aircraft, &origin)?;
+    aircraft.warnings.extend(warnings);
+    if aircraft.cases_mode != crate::model::CasesMode::Explicit {
+        // an envelope that cannot be built is reported by the command that needs it
+        if let Ok(env) = crate::envelope::build(&aircraft) {
+            let warnings = validate::check_envelope(&aircraft, &env, &origin)?;
+            aircraft.warnings.extend(warnings);
+        }
+    }
+    Ok(aircraft)
+}
+
+/// Where the model's values came from, for the locations of model-level errors.
+pub fn origin_of(sheets: &SheetSet) -> validate::Origin {
+    let mut origin = validate::Origin { file: sheets.display_name.clone(), ..Default::default() };
+    if let Ok(Some(t)) = sheets.table("Stations") {
+        origin.stations_file = t.file.clone();
+        origin.stations_columns = t.columns.iter().map(|c| (c.key.clone(), c.index)).collect();
+    }
+    if let Ok(Some(t)) = sheets.table("Aircraft") {
+        origin.aircraft_file = t.file.clone();
+        if let Ok(p) = parameters::Parameters::from_table(&t, parameters::AIRCRAFT_PARAMETERS) {
+            for spec in parameters::AIRCRAFT_PARAMETERS {
+                if let Some(l) = p.location(spec.name) {
+                    origin.parameters.insert(spec.name.to_string(), l.clone());
+                }
+            }
+        }
+    }
+    origin
 }

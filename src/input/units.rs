@@ -43,6 +43,8 @@ pub enum Dimension {
     Time,
     /// 1/s (Hz)
     Frequency,
+    /// m/s²
+    Acceleration,
 }
 
 impl Dimension {
@@ -65,6 +67,7 @@ impl Dimension {
             Dimension::PerAngle => "1/rad",
             Dimension::Time => "s",
             Dimension::Frequency => "Hz",
+            Dimension::Acceleration => "m/s2",
         }
     }
     /// A word for messages ("a length").
@@ -86,6 +89,7 @@ impl Dimension {
             Dimension::PerAngle => "a slope per angle",
             Dimension::Time => "a time",
             Dimension::Frequency => "a frequency",
+            Dimension::Acceleration => "an acceleration",
         }
     }
 }
@@ -105,15 +109,7 @@ pub struct Unit {
     pub to_si: f64,
 }
 
-const INCH_M: f64 = 0.0254;
-const FOOT_M: f64 = 0.3048;
-const POUND_KG: f64 = 0.453_592_37;
-const STANDARD_GRAVITY: f64 = 9.806_65;
-const POUND_FORCE_N: f64 = POUND_KG * STANDARD_GRAVITY;
-const KNOT_MPS: f64 = 1852.0 / 3600.0;
-const US_GALLON_M3: f64 = 231.0 * INCH_M * INCH_M * INCH_M;
-const SLUG_KG: f64 = POUND_FORCE_N / FOOT_M;
-const DEG_RAD: f64 = std::f64::consts::PI / 180.0;
+use crate::si::{DEGREE_RAD as DEG_RAD, FOOT_M, INCH_M, KNOT_MPS, POUND_FORCE_N, POUND_KG, SLUG_KG, US_GALLON_M3};
 
 /// Normalise a unit string: trim, drop `^`, treat `·`, `*`, `-` between letters and
 /// repeated spaces as one space, and map `²`/`³` to 2/3.
@@ -225,6 +221,8 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
         "min" => u(Time, 60.0),
         "h" | "hr" => u(Time, 3600.0),
         "hz" => u(Frequency, 1.0),
+        "m/s2" | "m/s/s" => u(Acceleration, 1.0),
+        "ft/s2" | "ft/s/s" => u(Acceleration, FOOT_M),
         _ => None,
     }
 }
@@ -334,6 +332,8 @@ mod tests {
             ("1/rad", PerAngle, 1.0),
             ("1/deg", PerAngle, 57.29577951308232),
             ("-", Dimensionless, 1.0),
+            ("m/s2", Acceleration, 1.0),
+            ("ft/s2", Acceleration, 0.3048),
         ];
         for &(u, d, f) in cases {
             let got = si(1.0, u, d);

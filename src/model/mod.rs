@@ -4,9 +4,11 @@
 
 pub mod cases;
 pub mod example;
+pub mod legacy;
 pub mod mass;
 pub mod material;
 pub mod planform;
+pub mod validate;
 
 pub use cases::{CaseKind, LoadCase};
 pub use mass::{FuelTank, MassCase, PointMass};
@@ -16,7 +18,7 @@ pub use planform::{BoxLayout, BoxSection, DesignThickness, Station};
 use serde::Serialize;
 
 /// Standard gravity g0 [m/s²] (ISO 80000-3; used by method `standard`).
-pub const G0_MPS2: f64 = 9.80665;
+pub const G0_MPS2: f64 = crate::si::STANDARD_GRAVITY_MPS2;
 /// ISA sea-level density ρ0 [kg/m³] (ICAO Doc 7488/3).
 pub const RHO0_KG_M3: f64 = 1.225;
 
@@ -130,6 +132,55 @@ impl CasesMode {
     }
 }
 
+/// Which gust load factors join the load-case matrix (Aircraft `gust_method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum GustMethod {
+    /// Pratt gust lines 1 ± Kg·Δn_sharp at VB/VC/VD (pre-Amdt 25-86 25.341, Part 23).
+    Pratt,
+    /// 14 CFR 25.341(a) 1-cos discrete gust, tuned over H, rigid plunge with unsteady lift.
+    TunedDiscrete,
+    /// Both sets of cases.
+    Both,
+}
+
+impl GustMethod {
+    /// Parse a `gust_method` value.
+    pub fn parse(s: &str) -> Option<GustMethod> {
+        match s.trim().to_ascii_lowercase().replace(['_', ' '], "-").as_str() {
+            "pratt" => Some(GustMethod::Pratt),
+            "tuned-discrete" | "tuned" | "discrete" => Some(GustMethod::TunedDiscrete),
+            "both" => Some(GustMethod::Both),
+            _ => None,
+        }
+    }
+    /// The name used in inputs and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            GustMethod::Pratt => "pratt",
+            GustMethod::TunedDiscrete => "tuned-discrete",
+            GustMethod::Both => "both",
+        }
+    }
+    /// The default for `regulation`: `both` for part25 (25.341(a) is its gust rule; the tuned
+    /// gust is validated in `tests/tuned_gust_*.rs`), `pratt` for the Part 23 categories and
+    /// custom, whose prescriptive rule is the Pratt formula.
+    pub fn default_for(regulation: Regulation) -> GustMethod {
+        match regulation {
+            Regulation::Part25 => GustMethod::Both,
+            _ => GustMethod::Pratt,
+        }
+    }
+    /// Whether the Pratt gust cases are generated.
+    pub fn pratt(self) -> bool {
+        matches!(self, GustMethod::Pratt | GustMethod::Both)
+    }
+    /// Whether the tuned discrete-gust cases are generated.
+    pub fn tuned(self) -> bool {
+        matches!(self, GustMethod::TunedDiscrete | GustMethod::Both)
+    }
+}
+
 /// Design speeds as given (EAS, m/s); what is not given is derived by the envelope stage.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct SpeedInputs {
@@ -206,6 +257,24 @@ pub struct StandardGauges {
     pub rib_m: Vec<f64>,
 }
 
+/// Factors on the sized box mass for non-optimum and secondary structure (joints, fasteners,
+/// cut-outs, leading- and trailing-edge attachments), per component; 1 = the ideal box.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MassFactors {
+    /// Covers (skins and stringers).
+    pub covers: f64,
+    /// Spar webs.
+    pub webs: f64,
+    /// Ribs.
+    pub ribs: f64,
+}
+
+impl Default for MassFactors {
+    fn default() -> Self {
+        MassFactors { covers: 1.0, webs: 1.0, ribs: 1.0 }
+    }
+}
+
 /// An explicit load case as given in the `LoadCases` sheet.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LoadCaseSpec {
@@ -270,6 +339,8 @@ pub struct Aircraft {
     pub min_gauge: ComponentGauges,
     /// Standard gauges (rounding up).
     pub gauges: StandardGauges,
+    /// Non-optimum and secondary mass factors on the sized box.
+    pub mass_factors: MassFactors,
     /// Share of n·W carried by the two wing panels.
     pub wing_lift_fraction: f64,
     /// Trimmed or as-given lift.
@@ -278,6 +349,8 @@ pub struct Aircraft {
     pub method: MethodKind,
     /// Generated and/or explicit cases.
     pub cases_mode: CasesMode,
+    /// Which gust cases join the generated matrix.
+    pub gust_method: GustMethod,
     /// Stations, root first, strictly increasing y.
     pub stations: Vec<Station>,
     /// Wing tanks.
@@ -342,5 +415,10 @@ mod tests {
         }
         assert_eq!(MethodKind::parse("baruna-thesis"), Some(MethodKind::BarunaThesis));
         assert_eq!(CasesMode::parse("Both"), Some(CasesMode::Both));
+        for g in [GustMethod::Pratt, GustMethod::TunedDiscrete, GustMethod::Both] {
+            assert_eq!(GustMethod::parse(g.name()), Some(g));
+        }
+        assert_eq!(GustMethod::default_for(Regulation::Part25), GustMethod::Both);
+        assert_eq!(GustMethod::default_for(Regulation::Part23Normal), GustMethod::Pratt);
     }
 }

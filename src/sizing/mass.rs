@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::model::{Aircraft, BoxSection};
+use crate::model::{Aircraft, BoxSection, MassFactors};
 
 /// Thicknesses at one station for the mass roll-up [m].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -18,6 +18,23 @@ pub struct StationThickness {
     pub web_rear_m: f64,
     /// Rib web.
     pub rib_m: f64,
+}
+
+/// The as-designed thicknesses of the Stations sheet, when every station gives all five.
+pub fn design_thickness(ac: &Aircraft) -> Option<Vec<StationThickness>> {
+    ac.stations
+        .iter()
+        .map(|st| {
+            let d = &st.design;
+            Some(StationThickness {
+                skin_upper_m: d.t_skin_upper_m?,
+                skin_lower_m: d.t_skin_lower_m?,
+                web_front_m: d.t_web_front_m?,
+                web_rear_m: d.t_web_rear_m?,
+                rib_m: d.t_rib_m?,
+            })
+        })
+        .collect()
 }
 
 /// Mass per unit span at one station [kg/m].
@@ -40,6 +57,10 @@ impl MassPerSpan {
     pub fn total(&self) -> f64 {
         self.upper_skin + self.lower_skin + self.stringers + self.webs + self.ribs
     }
+    /// Sum with the non-optimum and secondary mass factors of each component [kg/m].
+    pub fn factored(&self, f: &MassFactors) -> f64 {
+        f.covers * (self.upper_skin + self.lower_skin + self.stringers) + f.webs * self.webs + f.ribs * self.ribs
+    }
 }
 
 /// Mass of the box of one half wing and of the wing.
@@ -59,6 +80,8 @@ pub struct MassBreakdown {
     pub half_wing_kg: f64,
     /// Both wings [kg].
     pub wing_kg: f64,
+    /// Both wings with the non-optimum and secondary mass factors of each component [kg].
+    pub factored_wing_kg: f64,
     /// The wing structure mass of the input (Stations `mass`), both wings [kg].
     pub input_wing_mass_kg: f64,
 }
@@ -94,6 +117,7 @@ pub fn mass_breakdown(ac: &Aircraft, sections: &[BoxSection], t: &[StationThickn
     let ribs_kg = int(&|m| m.ribs);
     let half = upper_cover_kg + lower_cover_kg + webs_kg + ribs_kg;
     let input_half = integrate_trapezoid(&y, |i| ac.stations[i].mass_kg_per_m);
+    let factored_half = integrate_trapezoid(&y, |i| per_span[i].factored(&ac.mass_factors));
     MassBreakdown {
         per_span,
         upper_cover_kg,
@@ -102,6 +126,7 @@ pub fn mass_breakdown(ac: &Aircraft, sections: &[BoxSection], t: &[StationThickn
         ribs_kg,
         half_wing_kg: half,
         wing_kg: 2.0 * half,
+        factored_wing_kg: 2.0 * factored_half,
         input_wing_mass_kg: 2.0 * input_half,
     }
 }

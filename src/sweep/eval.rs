@@ -3,8 +3,10 @@
 //!
 //! Every variant gives what `wingbox size` gives on a workbook whose `Aircraft` sheet holds the
 //! variant's values: the parameters are written into the sheet's cells and the model is built
-//! by the same reader ([`build_aircraft`]), so the checks, units, defaults and error messages are
-//! the reader's. Three shortcuts keep large sweeps cheap without changing a bit of the results:
+//! and checked by the same reader ([`model_from_sheets`]), so the checks, units, defaults and
+//! error messages are the reader's. With `--iterate` each variant runs the loads ↔ mass
+//! iteration of `wingbox size --iterate` (sharing only the model and the load cases). Three
+//! shortcuts keep large sweeps cheap without changing a bit of the results:
 //!
 //! * parameters that only the sizing reads ([`Class::Sizing`]: pitches, stringer area, buckling
 //!   coefficients, minimum gauges, materials) and `safety_factor` ([`Class::Loads`]) are set in
@@ -16,10 +18,13 @@
 //! * a variant whose parameters are invalid is rebuilt in full only to report the reader's own
 //!   message, naming the cell.
 
-use crate::input::aircraft::build_aircraft;
+use std::path::{Path, PathBuf};
+
+use crate::input::model_from_sheets;
 use crate::input::table::{normalise_key, split_header, Cell};
 use crate::input::SheetSet;
 use crate::loads::SpanLoads;
+use crate::methods::iterate::{self, IterationSettings};
 use crate::methods::standard;
 use crate::model::{Aircraft, DesignThickness, LoadCase, Material, MethodKind};
 use crate::sizing::{self, Criterion, Sizing};
@@ -43,7 +48,7 @@ pub fn class_of(key: &str) -> Class {
     match key {
         "stringer_pitch" | "stringer_area" | "rib_pitch" | "web_stiffener_pitch" | "k_skin" | "k_web" | "k_rib"
         | "min_gauge_skin" | "min_gauge_web" | "min_gauge_rib" | "skin_material" | "spar_material" | "rib_material"
-        | "stringer_material" => Class::Sizing,
+        | "stringer_material" | "mass_factor_covers" | "mass_factor_webs" | "mass_factor_ribs" => Class::Sizing,
         "safety_factor" => Class::Loads,
         _ => Class::Rebuild,
     }
@@ -79,6 +84,9 @@ fn extract(key: &str, ac: &Aircraft) -> Field {
         "rib_material" => Field::Material(m.rib.clone()),
         "stringer_material" => Field::Material(m.stringer.clone()),
         "safety_factor" => Field::Number(ac.safety_factor),
+        "mass_factor_covers" => Field::Number(ac.mass_factors.covers),
+        "mass_factor_webs" => Field::Number(ac.mass_factors.webs),
+        "mass_factor_ribs" => Field::Number(ac.mass_factors.ribs),
         _ => unreachable!("{key} is not a single-field parameter"),
     }
 }
@@ -113,6 +121,9 @@ fn apply(key: &str, field: &Field, ac: &mut Aircraft) {
         "rib_material" => ac.materials.rib = mat(field),
         "stringer_material" => ac.materials.stringer = mat(field),
         "safety_factor" => ac.safety_factor = num(field),
+        "mass_factor_covers" => ac.mass_factors.covers = num(field),
+        "mass_factor_webs" => ac.mass_factors.webs = num(field),
+        "mass_factor_ribs" => ac.mass_factors.ribs = num(field),
         _ => unreachable!("{key} is not a single-field parameter"),
     }
 }
@@ -250,8 +261,12 @@ pub struct Outcome {
     pub half_wing_kg: f64,
     /// Both wings [kg].
     pub wing_kg: f64,
+    /// Both wings with the non-optimum mass factors of each component [kg].
+    pub factored_wing_kg: f64,
     /// Smallest margin over every component, station and criterion (None: nothing loaded).
     pub min_margin: Option<MinMargin>,
+    /// With `--iterate`: the number of sizings and whether the wing mass settled.
+    pub iteration: Option<(usize, bool)>,
 }
 
 impl Outcome {
@@ -282,7 +297,9 @@ impl Outcome {
             ribs_kg: m.ribs_kg,
             half_wing_kg: m.half_wing_kg,
             wing_kg: m.wing_kg,
+            factored_wing_kg: m.factored_wing_kg,
             min_margin: min,
+            iteration: None,
         }
     }
 
@@ -313,6 +330,7 @@ pub struct Evaluator {
     pub spec: SweepSpec,
     sheets: SheetSet,
     stem: String,
+    base_dir: PathBuf,
     sheet: ParameterSheet,
     /// The model of the input as read.
     pub base: Aircraft,
@@ -320,29 +338,50 @@ pub struct Evaluator {
     pub classes: Vec<Class>,
     /// For single-field parameters, the field each value sets (or the reader's error).
     fields: Vec<Vec<Result<Field, String>>>,
+    /// `--iterate`: each variant iterates loads and mass (and shares no loads).
+    pub iterate: Option<IterationSettings>,
 }
 
 impl Evaluator {
-    /// Prepare a sweep of `spec` over the input `sheets` (aircraft name default `stem`). The
-    /// input itself must read (as for `wingbox size`); a material name that no build accepts
-    /// is refused here. Checking the values builds the model once per value of each
-    /// single-field parameter, in parallel on the current rayon pool.
-    pub fn new(spec: SweepSpec, sheets: SheetSet, stem: &str) -> Result<Evaluator, SweepError> {
+    /// Prepare a sweep of `spec` over the input `sheets` (aircraft name default `stem`, files
+    /// the sheets name relative to `base_dir`), with the loads ↔ mass iteration when `iterate`
+    /// is given. The input itself must read (as for `wingbox size`); a material name that no
+    /// build accepts is refused here. Checking the values builds the model once per value of
+    /// each single-field parameter, in parallel on the current rayon pool.
+    pub fn new(
+        spec: SweepSpec,
+        sheets: SheetSet,
+        stem: &str,
+        base_dir: &Path,
+        iterate: Option<IterationSettings>,
+    ) -> Result<Evaluator, SweepError> {
         use rayon::prelude::*;
-        let base = build_aircraft(&sheets, stem).map_err(|e| SweepError::Input(e.to_string()))?;
+        let base = model_from_sheets(&sheets, stem, base_dir).map_err(|e| SweepError::Input(e.to_string()))?;
         if base.method == MethodKind::BarunaThesis {
-            return Err(SweepError::Usage("method baruna-thesis is not available in this build yet: sweep sizes with method standard".into()));
+            return Err(SweepError::Usage(
+                "the input's method is baruna-thesis: wingbox sweep sizes with method standard (set method = standard)".into(),
+            ));
         }
         let sheet = ParameterSheet::find(&sheets, &spec)?;
         let classes: Vec<Class> = spec.varies.iter().map(|v| class_of(v.key)).collect();
-        let mut ev = Evaluator { spec, sheets, stem: stem.to_string(), sheet, base, classes, fields: vec![] };
+        let mut ev = Evaluator {
+            spec,
+            sheets,
+            stem: stem.to_string(),
+            base_dir: base_dir.to_path_buf(),
+            sheet,
+            base,
+            classes,
+            fields: vec![],
+            iterate,
+        };
         let jobs: Vec<(usize, u64)> = (0..ev.spec.varies.len())
             .filter(|&v| ev.classes[v] != Class::Rebuild)
             .flat_map(|v| (0..ev.spec.varies[v].len()).map(move |k| (v, k)))
             .collect();
         let checked: Vec<Result<Field, String>> = jobs
             .par_iter()
-            .map(|&(v, k)| ev.build(&[(v, k)]).map(|ac| extract(ev.spec.varies[v].key, &ac)))
+            .map(|&(v, k)| ev.build_for_field(&[(v, k)]).map(|ac| extract(ev.spec.varies[v].key, &ac)))
             .collect();
         ev.fields = ev.spec.varies.iter().map(|_| Vec::new()).collect();
         for (&(v, _), f) in jobs.iter().zip(checked) {
@@ -356,11 +395,25 @@ impl Evaluator {
         Ok(ev)
     }
 
-    /// The model of the input with the values `(vary index, value index)`, built by the reader.
+    /// The model of the input with the values `(vary index, value index)`, built and checked
+    /// by the reader.
     pub fn build(&self, values: &[(usize, u64)]) -> Result<Aircraft, String> {
         let mut sheets = self.sheets.clone();
         sheets.replace_grid(&self.sheet.name, self.sheet.with_values(&self.spec, values));
-        build_aircraft(&sheets, &self.stem).map_err(|e| e.to_string())
+        model_from_sheets(&sheets, &self.stem, &self.base_dir).map_err(|e| e.to_string())
+    }
+
+    /// [`Evaluator::build`] without the check of the flight envelope's speed order, for
+    /// checking a value of a single-field parameter: the envelope reads none of them (the
+    /// loads read the safety factor, the envelope does not), so the check would only repeat
+    /// the input's, at the cost of the tuned-gust search.
+    fn build_for_field(&self, values: &[(usize, u64)]) -> Result<Aircraft, String> {
+        let mut sheets = self.sheets.clone();
+        sheets.replace_grid(&self.sheet.name, self.sheet.with_values(&self.spec, values));
+        let mut ac = crate::input::aircraft::build_aircraft(&sheets, &self.stem, &self.base_dir).map_err(|e| e.to_string())?;
+        let warnings = crate::model::validate::validate(&ac, &crate::input::origin_of(&sheets)).map_err(|e| e.to_string())?;
+        ac.warnings.extend(warnings);
+        Ok(ac)
     }
 
     /// Mixed-radix id of the values of the parameters of the given classes in `digits`.
@@ -415,14 +468,17 @@ impl Evaluator {
     /// Size variant `variant` (value indices `digits`) with the loads `entry` of its loads id.
     pub fn row(&self, variant: u64, digits: &[u64], entry: &Result<LoadsEntry, EntryError>) -> Row {
         let result = match entry {
-            Err(EntryError::Analysis(m)) => Err(m.clone()),
+            // the shared part failed: the variant the long way gives `wingbox size`'s answer
+            Err(EntryError::Analysis(_)) => return self.row_without_shortcuts(variant),
             Err(EntryError::InvalidValue) => Err(self.invalid_message(digits)),
+            Ok(e) if self.iterate.is_some() => self.iterate_with(digits, e),
             Ok(e) => self.size_with(digits, e),
         };
         Row { variant, result }
     }
 
-    fn size_with(&self, digits: &[u64], e: &LoadsEntry) -> Result<Outcome, String> {
+    /// The variant's model from its loads entry: the entry's model with the sizing values.
+    fn variant_aircraft(&self, digits: &[u64], e: &LoadsEntry) -> Result<Aircraft, String> {
         let mut ac = e.aircraft.clone();
         for (v, vary) in self.spec.varies.iter().enumerate() {
             if self.classes[v] == Class::Sizing {
@@ -432,12 +488,33 @@ impl Evaluator {
                 }
             }
         }
+        Ok(ac)
+    }
+
+    /// `--iterate`: the loads ↔ mass iteration of the variant, with the load cases of its
+    /// entry (the envelope reads no sizing value).
+    fn iterate_with(&self, digits: &[u64], e: &LoadsEntry) -> Result<Outcome, String> {
+        let mut ac = self.variant_aircraft(digits, e)?;
+        for st in ac.stations.iter_mut() {
+            st.design = DesignThickness::default();
+        }
+        let it = iterate::iterate(&ac, &e.cases, self.iterate.unwrap_or_default()).map_err(|e| e.to_string())?;
+        let mut o = Outcome::of(&it.aircraft, &it.result.cases, &it.result.sizing);
+        o.iteration = Some((it.history.len(), it.converged));
+        Ok(o)
+    }
+
+    fn size_with(&self, digits: &[u64], e: &LoadsEntry) -> Result<Outcome, String> {
+        let mut ac = self.variant_aircraft(digits, e)?;
         // a row reports the sized box: the checks of the as-designed thicknesses (which change
         // no sized thickness, mass or margin of it) are not worth their quarter of the time
         for st in ac.stations.iter_mut() {
             st.design = DesignThickness::default();
         }
         let sizing = sizing::size(&ac, &e.loads);
+        // as method standard: no non-finite number in a result
+        crate::model::validate::check_finite_results(&ac, &e.cases, &e.loads, &sizing, &Default::default())
+            .map_err(|e| e.to_string())?;
         Ok(Outcome::of(&ac, &e.cases, &sizing))
     }
 
@@ -460,8 +537,18 @@ impl Evaluator {
         let all: Vec<(usize, u64)> = digits.iter().copied().enumerate().collect();
         let result = self.build(&all).and_then(|ac| {
             let (_env, cases) = crate::commands::load_cases(&ac).map_err(|e| e.to_string())?;
-            let r = standard::run(&ac, cases).map_err(|e| e.to_string())?;
-            Ok(Outcome::of(&ac, &r.cases, &r.sizing))
+            match self.iterate {
+                None => {
+                    let r = standard::run(&ac, cases).map_err(|e| e.to_string())?;
+                    Ok(Outcome::of(&ac, &r.cases, &r.sizing))
+                }
+                Some(settings) => {
+                    let it = iterate::iterate(&ac, &cases, settings).map_err(|e| e.to_string())?;
+                    let mut o = Outcome::of(&it.aircraft, &it.result.cases, &it.result.sizing);
+                    o.iteration = Some((it.history.len(), it.converged));
+                    Ok(o)
+                }
+            }
         });
         Row { variant, result }
     }

@@ -11,6 +11,7 @@ use std::io::{BufRead, Write};
 
 use rust_xlsxwriter::{Chart, ChartMarker, ChartMarkerType, ChartSolidFill, ChartType, Format, Note, Workbook, Worksheet, XlsxError};
 
+use crate::methods::iterate::IterationSettings;
 use crate::sweep::eval::{Evaluator, Row};
 use crate::sweep::run::{RowSink, Shard};
 use crate::sweep::spec::{SweepSpec, VaryValue};
@@ -24,13 +25,14 @@ pub const SHARD_PREFIX: &str = "# shard ";
 pub const MAX_XLSX_ROWS: u64 = 1_000_000;
 
 /// The result columns after the varied parameters: header and meaning.
-pub const RESULT_COLUMNS: [(&str, &str); 12] = [
+pub const RESULT_COLUMNS: [(&str, &str); 13] = [
     ("upper_cover [kg]", "Upper cover (skin and its stringers) of one half wing"),
     ("lower_cover [kg]", "Lower cover (skin and its stringers) of one half wing"),
     ("webs [kg]", "Front and rear spar webs of one half wing"),
     ("ribs [kg]", "Ribs of one half wing"),
     ("half_wing [kg]", "Wing box of one half wing: covers + webs + ribs"),
     ("wing [kg]", "Wing box of both wings (2 × half_wing)"),
+    ("wing_factored [kg]", "Wing box of both wings with the non-optimum mass factors of each component (mass_factor_covers, _webs, _ribs)"),
     ("ms_min [-]", "Smallest margin of safety MS = allowable/applied − 1 over every component, station and criterion of the sized box"),
     ("ms_min_criterion", "Criterion of the smallest margin"),
     ("ms_min_case", "Load case of the smallest margin"),
@@ -38,6 +40,22 @@ pub const RESULT_COLUMNS: [(&str, &str); 12] = [
     ("ms_min_y [m]", "Station of the smallest margin"),
     ("error", "Why the variant could not be sized (empty when sized)"),
 ];
+
+/// The columns of `--iterate`, before `error`.
+pub const ITERATION_COLUMNS: [(&str, &str); 2] = [
+    ("iterations", "Sizings of the loads ↔ mass iteration"),
+    ("converged", "Whether the wing mass settled within the tolerance (true/false)"),
+];
+
+/// Every result column of a sweep (with the iteration columns when it iterates).
+pub fn result_columns(iterating: bool) -> Vec<(&'static str, &'static str)> {
+    let mut c: Vec<(&str, &str)> = RESULT_COLUMNS[..RESULT_COLUMNS.len() - 1].to_vec();
+    if iterating {
+        c.extend(ITERATION_COLUMNS);
+    }
+    c.push(RESULT_COLUMNS[RESULT_COLUMNS.len() - 1]);
+    c
+}
 
 /// FNV-1a, 64 bit: a fingerprint of the input bytes in the definition line.
 pub fn fnv1a64(bytes: &[u8], mut hash: u64) -> u64 {
@@ -52,11 +70,12 @@ pub fn fnv1a64(bytes: &[u8], mut hash: u64) -> u64 {
 pub const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 
 /// The definition line of a sweep of `spec` over the input named `input` with fingerprint
-/// `fingerprint`.
-pub fn definition_line(input: &str, fingerprint: u64, spec: &SweepSpec) -> String {
+/// `fingerprint` (and the iteration settings, when it iterates).
+pub fn definition_line(input: &str, fingerprint: u64, spec: &SweepSpec, iterate: Option<IterationSettings>) -> String {
     let varies: Vec<String> = spec.varies.iter().map(|v| format!("vary {}", v.text)).collect();
+    let it = iterate.map(|s| format!(" | iterate tolerance {} max {}", s.tolerance, s.max_iterations)).unwrap_or_default();
     format!(
-        "{DEFINITION_PREFIX} | input {input} fnv1a64:{fingerprint:016x} | {} | variants {} | order: the last --vary varies fastest",
+        "{DEFINITION_PREFIX} | input {input} fnv1a64:{fingerprint:016x} | {}{it} | variants {} | order: the last --vary varies fastest",
         varies.join(" | "),
         spec.total
     )
@@ -68,15 +87,17 @@ pub fn shard_line(shard: Shard) -> String {
 }
 
 /// The header row.
-pub fn header(spec: &SweepSpec) -> Vec<String> {
+pub fn header(spec: &SweepSpec, iterating: bool) -> Vec<String> {
     let mut h = vec!["variant".to_string()];
     h.extend(spec.varies.iter().map(|v| v.header()));
-    h.extend(RESULT_COLUMNS.iter().map(|c| c.0.to_string()));
+    h.extend(result_columns(iterating).iter().map(|c| c.0.to_string()));
     h
 }
 
 /// The fields of a row as CSV text.
-pub fn csv_fields(spec: &SweepSpec, row: &Row) -> Vec<String> {
+pub fn csv_fields(eval: &Evaluator, row: &Row) -> Vec<String> {
+    let spec = &eval.spec;
+    let iterating = eval.iterate.is_some();
     let mut f = vec![row.variant.to_string()];
     let digits = spec.digits(row.variant);
     for (v, d) in spec.varies.iter().zip(&digits) {
@@ -87,7 +108,7 @@ pub fn csv_fields(spec: &SweepSpec, row: &Row) -> Vec<String> {
     }
     match &row.result {
         Ok(o) => {
-            for x in [o.upper_cover_kg, o.lower_cover_kg, o.webs_kg, o.ribs_kg, o.half_wing_kg, o.wing_kg] {
+            for x in [o.upper_cover_kg, o.lower_cover_kg, o.webs_kg, o.ribs_kg, o.half_wing_kg, o.wing_kg, o.factored_wing_kg] {
                 f.push(x.to_string());
             }
             match &o.min_margin {
@@ -100,10 +121,15 @@ pub fn csv_fields(spec: &SweepSpec, row: &Row) -> Vec<String> {
                 }
                 None => f.extend(std::iter::repeat_n(String::new(), 5)),
             }
+            if iterating {
+                let (n, c) = o.iteration.unwrap_or((0, false));
+                f.push(n.to_string());
+                f.push(c.to_string());
+            }
             f.push(String::new());
         }
         Err(e) => {
-            f.extend(std::iter::repeat_n(String::new(), 11));
+            f.extend(std::iter::repeat_n(String::new(), result_columns(iterating).len() - 1));
             f.push(e.clone());
         }
     }
@@ -121,13 +147,13 @@ pub struct CsvSink<W: Write> {
 
 impl<W: Write> CsvSink<W> {
     /// Write the definition line, the shard line (for a shard) and the header.
-    pub fn new(mut out: W, definition: &str, shard: Option<Shard>, spec: &SweepSpec) -> Result<CsvSink<W>, SweepError> {
+    pub fn new(mut out: W, definition: &str, shard: Option<Shard>, eval: &Evaluator) -> Result<CsvSink<W>, SweepError> {
         writeln!(out, "{definition}").map_err(io)?;
         if let Some(s) = shard {
             writeln!(out, "{}", shard_line(s)).map_err(io)?;
         }
         let mut w = csv::Writer::from_writer(out);
-        w.write_record(header(spec)).map_err(io)?;
+        w.write_record(header(&eval.spec, eval.iterate.is_some())).map_err(io)?;
         Ok(CsvSink { out: w })
     }
 
@@ -139,7 +165,7 @@ impl<W: Write> CsvSink<W> {
 
 impl<W: Write> RowSink for CsvSink<W> {
     fn row(&mut self, eval: &Evaluator, row: &Row) -> Result<(), SweepError> {
-        self.out.write_record(csv_fields(&eval.spec, row)).map_err(io)
+        self.out.write_record(csv_fields(eval, row)).map_err(io)
     }
 }
 
@@ -168,7 +194,8 @@ struct XlsxFormats {
 
 impl XlsxSink {
     /// A workbook for the rows of `spec`.
-    pub fn new(definition: &str, shard: Option<Shard>, spec: &SweepSpec) -> Result<XlsxSink, SweepError> {
+    pub fn new(definition: &str, shard: Option<Shard>, eval: &Evaluator) -> Result<XlsxSink, SweepError> {
+        let spec = &eval.spec;
         let header = Format::new().set_bold().set_background_color("#DDEBF7").set_border_bottom(rust_xlsxwriter::FormatBorder::Thin);
         let mass = Format::new().set_num_format("0.0");
         let margin = Format::new().set_num_format("0.000;[Red]-0.000");
@@ -189,7 +216,7 @@ impl XlsxSink {
         for v in &spec.varies {
             notes.push((v.header(), format!("Varied Aircraft parameter {} ({})", v.key, v.text)));
         }
-        notes.extend(RESULT_COLUMNS.iter().map(|(h, n)| (h.to_string(), n.to_string())));
+        notes.extend(result_columns(eval.iterate.is_some()).iter().map(|(h, n)| (h.to_string(), n.to_string())));
         for (c, (h, n)) in notes.iter().enumerate() {
             let c = c as u16;
             sheet.write_string_with_format(0, c, h, &formats.header).map_err(io)?;
@@ -200,7 +227,9 @@ impl XlsxSink {
         Ok(XlsxSink { sheet, definition: definition.to_string(), shard, next_row: 1, lightest: None, formats })
     }
 
-    fn write_row(&mut self, spec: &SweepSpec, r: u32, row: &Row, bold: bool) -> Result<(), XlsxError> {
+    fn write_row(&mut self, eval: &Evaluator, r: u32, row: &Row, bold: bool) -> Result<(), XlsxError> {
+        let spec = &eval.spec;
+        let iterating = eval.iterate.is_some();
         let f = &self.formats;
         let (plain, mass, margin, length) = if bold {
             (Some(&f.bold), &f.bold_mass, &f.bold_margin, &f.bold_length)
@@ -230,36 +259,43 @@ impl XlsxSink {
             }
         }
         let c0 = 1 + spec.varies.len() as u16;
+        let error_col = c0 + result_columns(iterating).len() as u16 - 1;
         match &row.result {
             Ok(o) => {
-                for (i, x) in [o.upper_cover_kg, o.lower_cover_kg, o.webs_kg, o.ribs_kg, o.half_wing_kg, o.wing_kg].into_iter().enumerate() {
+                let masses = [o.upper_cover_kg, o.lower_cover_kg, o.webs_kg, o.ribs_kg, o.half_wing_kg, o.wing_kg, o.factored_wing_kg];
+                for (i, x) in masses.into_iter().enumerate() {
                     num(ws, c0 + i as u16, x, Some(mass))?;
                 }
                 if let Some(m) = &o.min_margin {
-                    num(ws, c0 + 6, m.value, Some(margin))?;
-                    text(ws, c0 + 7, m.criterion.key())?;
-                    text(ws, c0 + 8, m.case.as_deref().unwrap_or(""))?;
-                    text(ws, c0 + 9, m.component)?;
-                    num(ws, c0 + 10, m.y_m, Some(length))?;
+                    num(ws, c0 + 7, m.value, Some(margin))?;
+                    text(ws, c0 + 8, m.criterion.key())?;
+                    text(ws, c0 + 9, m.case.as_deref().unwrap_or(""))?;
+                    text(ws, c0 + 10, m.component)?;
+                    num(ws, c0 + 11, m.y_m, Some(length))?;
+                }
+                if let (true, Some((n, c))) = (iterating, o.iteration) {
+                    num(ws, c0 + 12, n as f64, plain)?;
+                    text(ws, c0 + 13, if c { "true" } else { "false" })?;
                 }
             }
-            Err(e) => text(ws, c0 + 11, e)?,
+            Err(e) => text(ws, error_col, e)?,
         }
         Ok(())
     }
 
     /// The workbook bytes: mark the lightest feasible row, add the chart and the definition.
-    pub fn finish(mut self, spec: &SweepSpec) -> Result<Vec<u8>, SweepError> {
+    pub fn finish(mut self, eval: &Evaluator) -> Result<Vec<u8>, SweepError> {
+        let spec = &eval.spec;
         let last = self.next_row - 1;
         let c0 = 1 + spec.varies.len() as u16;
         let wing_col = c0 + 5;
-        let n_cols = c0 + RESULT_COLUMNS.len() as u16;
+        let n_cols = c0 + result_columns(eval.iterate.is_some()).len() as u16;
         if last >= 1 {
             self.sheet.autofilter(0, 0, last, n_cols - 1).map_err(io)?;
         }
         let lightest = self.lightest.take();
         if let Some((r, row, w)) = &lightest {
-            self.write_row(spec, *r, row, true).map_err(io)?;
+            self.write_row(eval, *r, row, true).map_err(io)?;
             let note = format!("Lightest variant with every margin ≥ 0: variant {}, wing box {w:.1} kg (both wings)", row.variant);
             self.sheet.insert_note(*r, wing_col, &Note::new(&note).set_author("wingbox")).map_err(io)?;
         }
@@ -317,7 +353,7 @@ impl XlsxSink {
         def.write_string_with_format(r, 1, "meaning", &self.formats.header).map_err(io)?;
         let mut columns: Vec<(String, String)> = vec![("variant".into(), "variant index (0-based)".into())];
         columns.extend(spec.varies.iter().map(|v| (v.header(), format!("varied: {}", v.text))));
-        columns.extend(RESULT_COLUMNS.iter().map(|(h, n)| (h.to_string(), n.to_string())));
+        columns.extend(result_columns(eval.iterate.is_some()).iter().map(|(h, n)| (h.to_string(), n.to_string())));
         for (i, (h, n)) in columns.iter().enumerate() {
             def.write_string(r + 1 + i as u32, 0, h).map_err(io)?;
             def.write_string(r + 1 + i as u32, 1, n).map_err(io)?;
@@ -337,7 +373,7 @@ impl RowSink for XlsxSink {
             return Err(SweepError::Output(format!("a workbook holds at most {MAX_XLSX_ROWS} rows: write CSV instead")));
         }
         let r = self.next_row;
-        self.write_row(&eval.spec, r, row, false).map_err(io)?;
+        self.write_row(eval, r, row, false).map_err(io)?;
         if let Ok(o) = &row.result {
             if o.feasible() && self.lightest.as_ref().is_none_or(|(_, _, w)| o.wing_kg < *w) {
                 self.lightest = Some((r, row.clone(), o.wing_kg));

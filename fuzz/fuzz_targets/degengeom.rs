@@ -1,0 +1,7 @@
+//! OpenVSP DegenGeom CSV bytes: no panic; every lifting surface gives a planform or an error.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+#[path = "readers.rs"]
+mod readers;
+
+fuzz_target!(|data: &[u8]| readers::degengeom(data));
