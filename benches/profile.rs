@@ -6,7 +6,8 @@
 //! valgrind --tool=callgrind target/release/deps/profile-* grid 400 1000 5
 //! ```
 //!
-//! `baruna ITER`: read `aircraft/baruna.xlsx` once, then ITER × (envelope + loads + sizing).
+//! `baruna ITER`: read `aircraft/baruna.xlsx` once, then ITER × (envelope + loads + sizing);
+//! `baruna-pratt ITER`: the same with `gust_method = pratt` (no tuned-gust search).
 //! `grid N C ITER`: `rectangular_wing(N)` with C cases (as in `benches/pipeline.rs`).
 
 use std::hint::black_box;
@@ -18,8 +19,8 @@ use wingbox::model::{example::rectangular_wing, CaseKind, CasesMode, LoadCase};
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).filter(|a| a != "--bench").collect();
     let num = |i: usize, d: usize| args.get(i).and_then(|s| s.parse().ok()).unwrap_or(d);
-    match args.first().map(String::as_str) {
-        Some("grid") => {
+    match args.first().map(String::as_str).unwrap_or("baruna") {
+        "grid" => {
             let (n, c, iters) = (num(1, 400), num(2, 1000), num(3, 5));
             let mut ac = rectangular_wing(n);
             ac.cases_mode = CasesMode::Explicit;
@@ -37,10 +38,13 @@ fn main() {
                 black_box(standard::run(black_box(&ac), cases.clone()).expect("sizes"));
             }
         }
-        _ => {
+        mode => {
             let iters = num(1, 100);
             let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna.xlsx");
-            let ac = wingbox::input::read_input(&path).expect("baruna reads").aircraft;
+            let mut ac = wingbox::input::read_input(&path).expect("baruna reads").aircraft;
+            if mode == "baruna-pratt" {
+                ac.gust_method = wingbox::model::GustMethod::Pratt;
+            }
             for _ in 0..iters {
                 let (_env, cases) = wingbox::commands::load_cases(black_box(&ac)).expect("cases");
                 black_box(standard::run(&ac, cases).expect("sizes"));

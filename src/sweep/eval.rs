@@ -512,8 +512,11 @@ impl Evaluator {
             st.design = DesignThickness::default();
         }
         let sizing = sizing::size(&ac, &e.loads);
-        // as method standard: no non-finite number in a result
-        crate::model::validate::check_finite_results(&ac, &e.cases, &e.loads, &sizing, &Default::default())
+        // as method standard: no non-finite number in a result. The shared loads passed this
+        // check when the entry was made (method standard ran on them), so only the variant's
+        // sizing is checked here: the same findings, without the per-case loop
+        let no_loads = SpanLoads { bases: vec![], sweep_rad: vec![], cases: vec![], envelope: Default::default() };
+        crate::model::validate::check_finite_results(&ac, &e.cases, &no_loads, &sizing, &Default::default())
             .map_err(|e| e.to_string())?;
         Ok(Outcome::of(&ac, &e.cases, &sizing))
     }
