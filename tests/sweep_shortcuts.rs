@@ -16,15 +16,39 @@ impl RowSink for Collect {
     }
 }
 
-fn evaluator_with(varies: &[&str], iterate: Option<IterationSettings>) -> Evaluator {
-    let input = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna.xlsx");
-    let sheets = wingbox::input::sheets::read_sheets(&input).unwrap();
+fn evaluator_at(input: &Path, varies: &[&str], iterate: Option<IterationSettings>) -> Evaluator {
+    let sheets = wingbox::input::sheets::read_sheets(input).unwrap();
     let spec = SweepSpec::new(varies.iter().map(|v| Vary::parse(v).unwrap()).collect(), false).unwrap();
-    Evaluator::new(spec, sheets, "baruna", input.parent().unwrap(), iterate).unwrap()
+    let stem = wingbox::input::aircraft::file_stem(input);
+    Evaluator::new(spec, sheets, &stem, &wingbox::input::aircraft::base_dir(input), iterate).unwrap()
 }
 
-fn evaluator(varies: &[&str]) -> Evaluator {
-    evaluator_with(varies, None)
+fn evaluator_with(varies: &[&str], iterate: Option<IterationSettings>) -> Evaluator {
+    evaluator_at(&Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna.xlsx"), varies, iterate)
+}
+
+/// A copy of the Baruna CSV folder (and the airfoil it names) with `gust_method = pratt`:
+/// the same model for these tests, without the tuned-gust search in each of their many
+/// model builds (slow in a debug build).
+fn baruna_pratt(dir: &Path) -> std::path::PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft");
+    let copy = |from: &Path, to: &Path, ext: &str| {
+        std::fs::create_dir_all(to).unwrap();
+        for e in std::fs::read_dir(from).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == ext) {
+                std::fs::copy(&p, to.join(p.file_name().unwrap())).unwrap();
+            }
+        }
+    };
+    let folder = dir.join("baruna");
+    copy(&root.join("baruna"), &folder, "csv");
+    copy(&root.join("airfoils"), &dir.join("airfoils"), "dat");
+    let ac = folder.join("Aircraft.csv");
+    let mut text = std::fs::read_to_string(&ac).unwrap();
+    text.push_str("gust_method,pratt,,tests: Pratt gusts only\n");
+    std::fs::write(&ac, text).unwrap();
+    folder
 }
 
 #[test]
@@ -48,13 +72,15 @@ fn every_single_field_parameter_matches_a_full_rebuild() {
         "mass_factor_covers=1.0,1.2",
         "mass_factor_ribs=1.5",
     ];
+    let dir = tempfile::tempdir().unwrap();
+    let input = baruna_pratt(dir.path());
     for key in keys {
         // with a rebuilt parameter (the rear spar moves the box and the depths) around it,
         // and for a few, the safety factor (which the loads read) after it
         let ev = if ["rib_pitch", "skin_material", "min_gauge_web"].iter().any(|k| key.starts_with(k)) {
-            evaluator(&["rear_spar=0.6,0.65", key, "safety_factor=1.5,1.7"])
+            evaluator_at(&input, &["rear_spar=0.6,0.65", key, "safety_factor=1.5,1.7"], None)
         } else {
-            evaluator(&["rear_spar=0.6,0.65", key])
+            evaluator_at(&input, &["rear_spar=0.6,0.65", key], None)
         };
         let mut run_rows = Collect(Vec::new());
         sweep::run(&ev, Shard::all(), &mut run_rows, &mut |_| {}).unwrap();
@@ -79,7 +105,7 @@ fn every_single_field_parameter_matches_a_full_rebuild() {
 
 #[test]
 fn rows_do_not_depend_on_chunks_or_threads() {
-    let ev = evaluator(&["front_spar=0.18,0.2", "rib_pitch[mm]=400:800:1", "skin_material=AL2024-T3,AL7075-T6"]);
+    let ev = evaluator_with(&["front_spar=0.18,0.2", "rib_pitch[mm]=400:800:1", "skin_material=AL2024-T3,AL7075-T6"], None);
     assert!(ev.spec.total > 1024);
     let run_on = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
