@@ -175,10 +175,11 @@ fn plausibility_warnings() {
     let mut ac = base();
     ac.stations[1].cl = 8.0;
     assert!(warnings(&ac).iter().any(|w| w.contains("section cl = 8 is beyond any airfoil")));
+    // a tank between two stations is fine: the beam lumps its fuel at the neighbouring nodes
     let mut ac = base();
     ac.tanks.push(FuelTank { name: "mid".into(), y_start_m: 1.0, y_end_m: 2.0, capacity_kg: 100.0, usable_frac: 1.0 });
     ac.mass_cases[0].fuel_fill = vec![1.0];
-    assert!(warnings(&ac).iter().any(|w| w.contains("tank 'mid' (1 … 2 m) holds no station")), "{:?}", warnings(&ac));
+    assert!(!warnings(&ac).iter().any(|w| w.contains("tank 'mid'")), "{:?}", warnings(&ac));
     let mut ac = base();
     ac.layout.reference_axis_frac = 0.9;
     assert!(warnings(&ac).iter().any(|w| w.contains("reference_axis x/c = 0.9 lies outside the box")));

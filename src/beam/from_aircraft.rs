@@ -7,6 +7,7 @@ use serde::Serialize;
 
 use super::{BeamError, BeamLoads, BeamModel, BeamPointMass};
 use crate::input::aircraft::interpolate_station;
+use crate::loads::basis::fuel_station_masses_kg;
 use crate::model::{Aircraft, BoxSection, MassCase};
 use crate::sizing::mass::StationThickness;
 use crate::sizing::stiffness::{section_stiffness, SectionModuli, SectionStiffness, SectionThicknesses, StiffnessError};
@@ -62,29 +63,36 @@ pub struct RunningMass {
     pub x_cg_offset_m: Vec<f64>,
 }
 
-/// The running masses of mass case `mc` at the stations. Fuel: within each tank ∝ box area
-/// (DESIGN §4) at the stations inside the tank (ends included), scaled so that the linear
-/// interpolation between stations holds exactly the tank's fuel.
+/// Length of the beam (along `s`) and of the span (along `y`) that each node stands for: half
+/// of each neighbouring element [m]. A linear running mass r along the beam holds
+/// Σ r_i · tributary_i, so these turn lumped masses into running masses.
+fn tributary_lengths_m(x: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    (0..n)
+        .map(|i| {
+            let left = if i > 0 { x[i] - x[i - 1] } else { 0.0 };
+            let right = if i + 1 < n { x[i + 1] - x[i] } else { 0.0 };
+            0.5 * (left + right)
+        })
+        .collect()
+}
+
+/// The running masses of mass case `mc` at the stations, per metre of the beam axis `s`
+/// ([`axis_positions_m`]), such that the beam (mass linear between nodes) holds exactly the
+/// half wing's masses of the loads:
+///
+/// - structure: the Stations `mass` m(y) per metre of span, times the node's tributary span
+///   over its tributary axis length, so Σ r_i ℓ_s,i = trapezoid ∫ m dy (exact: m is linear
+///   between stations) — unchanged for an unswept axis, and the sweep of the axis adds no mass;
+/// - fuel: the lumped station masses M_i of [`fuel_station_masses_kg`] (exact fuel mass and
+///   first moment, also for a tank that holds no station) over the tributary axis length.
 pub fn running_mass(ac: &Aircraft, sections: &[BoxSection], mc: &MassCase) -> RunningMass {
     let n = ac.stations.len();
     let y: Vec<f64> = ac.stations.iter().map(|s| s.y_m).collect();
-    let structure: Vec<f64> = ac.stations.iter().map(|s| s.mass_kg_per_m).collect();
-    let mut fuel = vec![0.0; n];
-    for (t, tank) in ac.tanks.iter().enumerate() {
-        let m_tank = tank.usable_kg() * mc.fuel_fill.get(t).copied().unwrap_or(0.0);
-        if m_tank <= 0.0 {
-            continue;
-        }
-        let inside: Vec<f64> = (0..n)
-            .map(|i| if y[i] >= tank.y_start_m - 1e-12 && y[i] <= tank.y_end_m + 1e-12 { sections[i].enclosed_area_m2 } else { 0.0 })
-            .collect();
-        let integral = crate::sizing::mass::integrate_trapezoid(&y, |i| inside[i]);
-        if integral > 0.0 {
-            for i in 0..n {
-                fuel[i] += m_tank * inside[i] / integral;
-            }
-        }
-    }
+    let along_span = tributary_lengths_m(&y);
+    let along_axis = tributary_lengths_m(&axis_positions_m(ac, sections));
+    let structure: Vec<f64> = (0..n).map(|i| ac.stations[i].mass_kg_per_m * along_span[i] / along_axis[i]).collect();
+    let fuel: Vec<f64> = fuel_station_masses_kg(ac, mc).iter().zip(&along_axis).map(|(m, l)| m / l).collect();
     let box_centroid = 0.5 * (ac.layout.front_spar_frac + ac.layout.rear_spar_frac);
     let x_cg_offset_m = (0..n)
         .map(|i| {
@@ -176,6 +184,54 @@ pub fn nodal_loads_from_diagrams(s_m: &[f64], m_nm: &[f64], t_nm: &[f64]) -> Bea
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::FuelTank;
+
+    /// Trapezoid ∫ r ds of a running mass linear between the beam's nodes [kg].
+    fn beam_mass_kg(s: &[f64], r: &[f64]) -> f64 {
+        (1..s.len()).map(|i| 0.5 * (r[i] + r[i - 1]) * (s[i] - s[i - 1])).sum()
+    }
+
+    #[test]
+    fn running_mass_holds_the_loads_masses_on_a_swept_tapered_wing() {
+        // 6 stations 2 m apart, tapered and swept; tank A (2.5 … 3.5 m) holds no station,
+        // tank B (0 … 7 m) ends between stations
+        let mut ac = crate::model::example::rectangular_wing(6);
+        for (i, st) in ac.stations.iter_mut().enumerate() {
+            let y = st.y_m;
+            st.chord_m = 3.0 - 0.15 * y;
+            st.x_le_m = 0.3 * y;
+            st.h_front_m = 0.36 - 0.02 * y;
+            st.h_rear_m = 0.30 - 0.015 * y;
+            st.mass_kg_per_m = 40.0 - 2.5 * y + if i == 3 { 7.0 } else { 0.0 };
+        }
+        let tank = |name: &str, a: f64, b: f64, kg: f64| FuelTank { name: name.into(), y_start_m: a, y_end_m: b, capacity_kg: kg, usable_frac: 1.0 };
+        ac.tanks = vec![tank("A", 2.5, 3.5, 300.0), tank("B", 0.0, 7.0, 900.0)];
+        let mc = MassCase { name: "MTOW".into(), mass_kg: 5000.0, fuel_fill: vec![1.0, 0.5] };
+        ac.mass_cases = vec![mc.clone()];
+        let sections = ac.sections();
+        let s = axis_positions_m(&ac, &sections);
+        assert!(s[5] > 10.0 * 1.01, "the axis is swept: s_tip = {}", s[5]);
+        let rm = running_mass(&ac, &sections, &mc);
+        let basis = crate::loads::LoadBasis::new(&ac, &mc);
+        assert!((basis.fuel_mass_kg - 750.0).abs() < 1e-9);
+        let fuel = beam_mass_kg(&s, &rm.fuel_kg_per_m);
+        let structure = beam_mass_kg(&s, &rm.structure_kg_per_m);
+        assert!((fuel - basis.fuel_mass_kg).abs() < 1e-9 * basis.fuel_mass_kg, "fuel {fuel} vs {}", basis.fuel_mass_kg);
+        assert!((structure - basis.wing_mass_kg).abs() < 1e-9 * basis.wing_mass_kg, "structure {structure} vs {}", basis.wing_mass_kg);
+        // the lumped fuel keeps its first moment: Σ M_i y_i = ∫ m_f y dy = −M_x of the fuel at
+        // the root per g0 (the loads' inertia moment, structure taken out)
+        let lumped = fuel_station_masses_kg(&ac, &mc);
+        let moment: f64 = lumped.iter().zip(&ac.stations).map(|(m, st)| m * st.y_m).sum();
+        let mut dry = ac.clone();
+        dry.tanks.clear();
+        let dry_basis = crate::loads::LoadBasis::new(&dry, &MassCase { fuel_fill: vec![], ..mc.clone() });
+        let fuel_moment = -(basis.inertia.mx[0] - dry_basis.inertia.mx[0]) / crate::model::G0_MPS2;
+        assert!((moment - fuel_moment).abs() < 1e-9 * fuel_moment, "{moment} vs {fuel_moment}");
+        // tank A between stations 1 (2 m) and 2 (4 m) lands on those two only
+        let a_only = fuel_station_masses_kg(&ac, &MassCase { fuel_fill: vec![1.0, 0.0], ..mc.clone() });
+        assert!(a_only[0] == 0.0 && a_only[3] == 0.0 && a_only[1] > 0.0 && a_only[2] > 0.0);
+        assert!((a_only[1] + a_only[2] - 300.0).abs() < 1e-9);
+    }
 
     #[test]
     fn nodal_loads_reproduce_the_diagrams() {

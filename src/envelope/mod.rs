@@ -64,6 +64,17 @@ pub struct Envelope {
 /// Altitudes outside the ISA range of [`crate::atmosphere`] and altitudes that round to the
 /// same whole metre as an earlier one are skipped with a warning.
 pub fn build(ac: &Aircraft) -> Result<Envelope, EnvelopeError> {
+    build_with(ac, ac.gust_method.tuned())
+}
+
+/// The envelope of [`build`] with the Pratt gusts only, whatever `gust_method` says: the
+/// speeds and load factors of every diagram, for the input checks, without the 25.341(a)
+/// tuned-gust search (nine tenths of the envelope's cost on Baruna-1).
+pub fn build_without_tuned_gusts(ac: &Aircraft) -> Result<Envelope, EnvelopeError> {
+    build_with(ac, false)
+}
+
+fn build_with(ac: &Aircraft, tuned_gusts: bool) -> Result<Envelope, EnvelopeError> {
     let mut warnings = Vec::new();
     check_inputs(ac)?;
     let cl_min_abs = if ac.cl_min.is_finite() && ac.cl_min < 0.0 {
@@ -114,7 +125,7 @@ pub fn build(ac: &Aircraft) -> Result<Envelope, EnvelopeError> {
             diagrams.push(VnDiagram::new(ac, &shared, mass_case_index, isa));
         }
     }
-    if ac.gust_method.tuned() {
+    if tuned_gusts {
         let accepted: Vec<f64> = altitudes.iter().map(|a| a.altitude_m).collect();
         let setup = tuned_gust::DiscreteGustSetup::for_aircraft(ac, &accepted, &mut warnings);
         tuned_gust::attach(ac, &setup, &mut diagrams);

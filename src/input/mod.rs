@@ -54,8 +54,9 @@ pub fn model_from_sheets(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Resu
     let warnings = validate::validate(&aircraft, &origin)?;
     aircraft.warnings.extend(warnings);
     if aircraft.cases_mode != crate::model::CasesMode::Explicit {
-        // an envelope that cannot be built is reported by the command that needs it
-        if let Ok(env) = crate::envelope::build(&aircraft) {
+        // an envelope that cannot be built is reported by the command that needs it; the
+        // speed checks need no tuned gusts
+        if let Ok(env) = crate::envelope::build_without_tuned_gusts(&aircraft) {
             let warnings = validate::check_envelope(&aircraft, &env, &origin)?;
             aircraft.warnings.extend(warnings);
         }

@@ -111,6 +111,53 @@ pub fn tank_box_volumes_m3(ac: &Aircraft) -> Vec<f64> {
     vol
 }
 
+/// Fuel mass per unit box volume in each tank of mass case `mc` [kg/m³]: usable fuel × fill
+/// over the tank's box volume (`volumes`, from [`tank_box_volumes_m3`]); 0 for an empty box.
+fn tank_fuel_densities_kg_per_m3(ac: &Aircraft, mc: &MassCase, volumes: &[f64]) -> Vec<f64> {
+    ac.tanks
+        .iter()
+        .zip(volumes)
+        .zip(&mc.fuel_fill)
+        .map(|((t, v), fill)| if *v > 0.0 { t.usable_kg() * fill / v } else { 0.0 })
+        .collect()
+}
+
+/// Fuel per unit box volume between `y0` and `y1` [kg/m³], a sub-interval that no tank end
+/// splits: the sum over the tanks that hold its midpoint.
+fn fuel_density_between(ac: &Aircraft, densities: &[f64], y0: f64, y1: f64) -> f64 {
+    let mid = 0.5 * (y0 + y1);
+    ac.tanks.iter().zip(densities).filter(|(t, _)| mid > t.y_start_m && mid < t.y_end_m).map(|(_, d)| *d).sum()
+}
+
+/// The fuel of mass case `mc` lumped at the stations [kg]: M_i = ∫ m_f(y) φ_i(y) dy, with
+/// m_f the running fuel mass of the loads (∝ box area inside each tank, DESIGN §4) and φ_i the
+/// hat function of station i (1 at y_i, 0 at its neighbours). Gauss-3 on each sub-interval
+/// between tank ends is exact (m_f φ_i is a cubic there). Since Σ φ_i = 1 and Σ φ_i y_i = y,
+/// Σ M_i is the fuel mass and Σ M_i y_i its first moment, even for a tank between two stations.
+pub fn fuel_station_masses_kg(ac: &Aircraft, mc: &MassCase) -> Vec<f64> {
+    let n = ac.stations.len();
+    let mut lumped = vec![0.0; n];
+    let densities = tank_fuel_densities_kg_per_m3(ac, mc, &tank_box_volumes_m3(ac));
+    let mut cuts = Vec::with_capacity(2 + 2 * ac.tanks.len());
+    for j in 0..n.saturating_sub(1) {
+        let (y0, y1) = (ac.stations[j].y_m, ac.stations[j + 1].y_m);
+        sub_intervals_into(ac, j, &mut cuts);
+        for s in cuts.windows(2) {
+            let rho = fuel_density_between(ac, &densities, s[0], s[1]);
+            if rho == 0.0 {
+                continue;
+            }
+            for (y, wt) in gauss3(s[0], s[1]) {
+                let w = (y - y0) / (y1 - y0);
+                let m = wt * rho * box_area_m2(ac, j, w);
+                lumped[j] += (1.0 - w) * m;
+                lumped[j + 1] += w * m;
+            }
+        }
+    }
+    lumped
+}
+
 impl LoadBasis {
     /// Build the basis of mass case `mc` of `ac`.
     pub fn new(ac: &Aircraft, mc: &MassCase) -> LoadBasis {
@@ -125,14 +172,7 @@ impl LoadBasis {
         let layout = &ac.layout;
         let x_ref: Vec<f64> = st.iter().map(|s| s.x_le_m + layout.reference_axis_frac * s.chord_m).collect();
         let box_centroid_frac = 0.5 * (layout.front_spar_frac + layout.rear_spar_frac);
-        // fuel mass per unit box volume in each tank [kg/m³]
-        let fuel_density: Vec<f64> = ac
-            .tanks
-            .iter()
-            .zip(volumes)
-            .zip(&mc.fuel_fill)
-            .map(|((t, v), fill)| if *v > 0.0 { t.usable_kg() * fill / v } else { 0.0 })
-            .collect();
+        let fuel_density = tank_fuel_densities_kg_per_m3(ac, mc, volumes);
 
         let mut lift = Resultants::zeros(n);
         let mut inertia = Resultants::zeros(n);
@@ -165,14 +205,7 @@ impl LoadBasis {
             let mut cmy = 0.0;
             sub_intervals_into(ac, j, &mut cuts);
             for s in cuts.windows(2) {
-                let mid = 0.5 * (s[0] + s[1]);
-                let fuel_rho: f64 = ac
-                    .tanks
-                    .iter()
-                    .zip(&fuel_density)
-                    .filter(|(t, _)| mid > t.y_start_m && mid < t.y_end_m)
-                    .map(|(_, d)| *d)
-                    .sum();
+                let fuel_rho = fuel_density_between(ac, &fuel_density, s[0], s[1]);
                 for (y, wt) in gauss3(s[0], s[1]) {
                     let w = (y - y0) / len;
                     let chord = lin(w, a.chord_m, b.chord_m);

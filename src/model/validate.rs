@@ -707,13 +707,6 @@ fn masses(ac: &Aircraft, o: &Origin, f: &mut Findings) {
                 g(t.y_end_m - t.y_start_m)
             ));
         }
-        if !ac.stations.iter().any(|st| st.y_m >= t.y_start_m - 1e-12 && st.y_m <= t.y_end_m + 1e-12) {
-            f.warn(&fuel_sheet, format!(
-                "tank '{}' ({} … {} m) holds no station: the loads carry its fuel, but the beam model (stiffness, \
-                 deflection, modes) leaves it out; add stations at the tank ends",
-                t.name, t.y_start_m, t.y_end_m
-            ));
-        }
         if t.capacity_kg < 0.0 {
             f.error(fuel_sheet.clone(), format!("tank '{}': capacity must be zero or positive, found {} kg", t.name, t.capacity_kg));
         }
