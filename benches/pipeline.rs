@@ -40,6 +40,9 @@ pub fn synthetic(n_stations: usize, n_cases: usize) -> (Aircraft, Vec<LoadCase>)
 }
 
 fn baruna(c: &mut Criterion) {
+    // target (a) is per core: the envelope's parallel gust tunings run on one thread here
+    // (`build_global` fails harmlessly if a pool exists already)
+    let _ = rayon::ThreadPoolBuilder::new().num_threads(1).build_global();
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("aircraft/baruna.xlsx");
     let ac = wingbox::input::read_input(&path).expect("baruna reads").aircraft;
     let (_env, cases) = wingbox::commands::load_cases(&ac).expect("cases");

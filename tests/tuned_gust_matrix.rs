@@ -183,3 +183,30 @@ fn gust_method_is_read_from_the_aircraft_sheet() {
     let e = read_input(&folder(&dir)).unwrap_err().to_string();
     assert!(e.contains("Aircraft!B") && e.contains("expected pratt, tuned-discrete or both in parameter 'gust_method'"), "{e}");
 }
+
+/// The diagrams are tuned in parallel: the envelope is identical to the bit on one thread and
+/// on two (every tuned Δn, H and case load factor).
+#[test]
+fn tuned_gusts_are_identical_on_one_and_two_threads() {
+    let ac = baruna();
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| build(&ac).unwrap())
+    };
+    let (one, two) = (on(1), on(2));
+    let tuned = |e: &wingbox::envelope::Envelope| -> Vec<u64> {
+        e.diagrams
+            .iter()
+            .flat_map(|d| [&d.tuned_vc, &d.tuned_vd])
+            .flat_map(|t| {
+                let t = t.as_ref().expect("tuned");
+                [t.delta_n, t.h_tuned_m, t.t_peak_s]
+            })
+            .chain(e.cases.iter().map(|c| c.n_limit))
+            .map(f64::to_bits)
+            .collect()
+    };
+    assert_eq!(tuned(&one).len(), 4 * 2 * 3 + one.cases.len());
+    assert_eq!(tuned(&one), tuned(&two));
+    assert_eq!(one.cases.len(), 52);
+}

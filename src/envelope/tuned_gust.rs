@@ -206,8 +206,11 @@ impl DiscreteGustSetup {
 }
 
 /// Fill `tuned_vc` and `tuned_vd` of every diagram (a failure becomes a diagram warning).
+/// The diagrams are tuned in parallel (rayon): each tuning is independent and computed the
+/// same way on any thread, so the results are identical for any thread count.
 pub(super) fn attach(ac: &Aircraft, setup: &DiscreteGustSetup, diagrams: &mut [VnDiagram]) {
-    for d in diagrams.iter_mut() {
+    use rayon::prelude::*;
+    diagrams.par_iter_mut().for_each(|d| {
         for speed in [GustSpeed::Vc, GustSpeed::Vd] {
             match setup.tune(ac, d, speed) {
                 Ok((gust, _)) => match speed {
@@ -220,7 +223,7 @@ pub(super) fn attach(ac: &Aircraft, setup: &DiscreteGustSetup, diagrams: &mut [V
                 )),
             }
         }
-    }
+    });
 }
 
 /// The tuned gust of one speed with the search behind it (for the `gust` verb and its plot).
