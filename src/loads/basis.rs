@@ -11,9 +11,9 @@
 //! M_y,i = ∫ p (x_ref,i − x_p(η)) dη + ∫ c² cm dη + Σ P_k (x_ref,i − x_k)
 //! ```
 //!
-//! evaluated from the tip inwards, segment by segment: M_x,j = M_x,j+1 + V_j+1 (y_j+1 − y_j)
-//! + ∫_seg p (η − y_j) dη, and likewise for M_y with the reference-axis shift
-//! x_ref,j − x_ref,j+1. Segments are split at tank ends, so the fuel distribution (a step at
+//! evaluated from the tip inwards, segment by segment:
+//! M_x,j = M_x,j+1 + V_j+1 (y_j+1 − y_j) + ∫_seg p (η − y_j) dη, and likewise for M_y with the
+//! reference-axis shift x_ref,j − x_ref,j+1. Segments are split at tank ends, so the fuel distribution (a step at
 //! each tank end) is integrated exactly as well.
 
 use crate::loads::quadrature::gauss3;
