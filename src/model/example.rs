@@ -18,7 +18,7 @@ use super::*;
 pub fn rectangular_wing(n_stations: usize) -> Aircraft {
     let n = n_stations.max(2);
     let semi_span = 10.0;
-    let al = builtin_material("AL2024-T3").expect("built-in material exists");
+    let al = material::al2024_t3();
     let stations = (0..n)
         .map(|i| Station {
             y_m: semi_span * i as f64 / (n - 1) as f64,

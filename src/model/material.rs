@@ -66,15 +66,7 @@ const TABLE_3_5: &str = "Kinanti, Baruna-1 thesis, Table 3.5 (E, Fty, Ftu; citin
 /// (14 CFR 25.613) through the `Materials` sheet.
 pub fn builtin_materials() -> Vec<Material> {
     vec![
-        Material::with_defaults(
-            "AL2024-T3",
-            73.1e9,
-            0.33,
-            2780.0,
-            324e6,
-            469e6,
-            &format!("{TABLE_3_5}; nu, density: ASM Handbook Vol. 2"),
-        ),
+        al2024_t3(),
         Material::with_defaults(
             "AL7075-T6",
             71.1e9,
@@ -94,6 +86,11 @@ pub fn builtin_materials() -> Vec<Material> {
             &format!("{TABLE_3_5} (Titanium Alloy Grade 5); nu, density: ASM Titanium Alloys handbook"),
         ),
     ]
+}
+
+/// The built-in AL2024-T3 (values and sources as in [`builtin_materials`]).
+pub fn al2024_t3() -> Material {
+    Material::with_defaults("AL2024-T3", 73.1e9, 0.33, 2780.0, 324e6, 469e6, &format!("{TABLE_3_5}; nu, density: ASM Handbook Vol. 2"))
 }
 
 /// Find a built-in material by name, ignoring case and the separators `-`, `_`, ` `.
