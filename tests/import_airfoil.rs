@@ -2,22 +2,10 @@
 //! files in `tests/data/samples/`, and damaged copies. Reference values from awk/python
 //! one-offs over the same files, quoted per test.
 
-use std::path::Path;
-
 use wingbox::input::airfoil::{read_airfoil, AirfoilFormat};
 
-fn text(name: &str) -> String {
-    String::from_utf8(std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/samples").join(name)).unwrap())
-        .unwrap()
-}
-
-fn edit_line(t: &str, n: usize, f: impl Fn(&str) -> String) -> String {
-    t.split('\n').enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() }).collect::<Vec<_>>().join("\n")
-}
-
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    (a - b).abs() <= tol
-}
+mod sample_support;
+use sample_support::{text, edit_line, close};
 
 /// MS(1)-0317 (UIUC ms317.dat), Selig, 89 points, LE at line 46 (0.00000 0.00099). Both
 /// surfaces have points at x = 0.20 and 0.65, so the thickness there is a plain difference:

@@ -1,24 +1,16 @@
 //! AVL strip-force reader against the real file in `tests/data/samples/`, a YDUPLICATE pair and
 //! the AVL 3.40 15-column layout made from it, and damaged copies.
 
-use std::path::Path;
-
 use wingbox::input::aero::{AeroOptions, CmReference, HalfWing, SurfaceSelector, WidthOrigin};
 use wingbox::input::avl::{read_avl, AvlLayout};
+
+mod sample_support;
+use sample_support::{edit_line, close};
 
 const FS: &str = "avl_openvsp_Hershey_AR10_AVL.fs.dat";
 
 fn text() -> String {
-    String::from_utf8(std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/samples").join(FS)).unwrap())
-        .unwrap()
-}
-
-fn edit_line(t: &str, n: usize, f: impl Fn(&str) -> String) -> String {
-    t.split('\n').enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() }).collect::<Vec<_>>().join("\n")
-}
-
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    (a - b).abs() <= tol
+    sample_support::text(FS)
 }
 
 /// The surface block (lines 7-40) of the sample, mirrored as AVL writes a YDUPLICATE copy:

@@ -8,23 +8,15 @@
 //!    3784: header fields 67, rows 3785-3790: the same with ley negated (the symmetric copy).
 //! `grep -n '^LIFTING_SURFACE' …` -> line 7 `WingGeom,0,…` and line 1906 `WingGeom,1,…`.
 
-use std::path::Path;
-
 use wingbox::input::degengeom::read_degengeom;
+
+mod sample_support;
+use sample_support::{edit_line, close};
 
 const DG: &str = "jarc99_valcs1_wing_DegenGeom.csv";
 
 fn text() -> String {
-    String::from_utf8(std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/samples").join(DG)).unwrap())
-        .unwrap()
-}
-
-fn edit_line(t: &str, n: usize, f: impl Fn(&str) -> String) -> String {
-    t.split('\n').enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() }).collect::<Vec<_>>().join("\n")
-}
-
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    (a - b).abs() <= tol
+    sample_support::text(DG)
 }
 
 #[test]

@@ -9,17 +9,8 @@ use wingbox::input::aero::{
 use wingbox::input::degengeom::read_degengeom;
 use wingbox::input::text::decode;
 
-fn path(name: &str) -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/samples").join(name)
-}
-
-fn sample(name: &str) -> Vec<u8> {
-    std::fs::read(path(name)).unwrap()
-}
-
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    (a - b).abs() <= tol
-}
+mod sample_support;
+use sample_support::{path, sample, close};
 
 #[test]
 fn every_sample_is_recognised_from_its_content() {

@@ -3,17 +3,14 @@
 //! replaced, the file truncated). Each reader must return `Ok` or an `InputError`; when it
 //! returns `Ok`, selecting a case/surface and mapping onto stations must not panic either.
 
-use std::path::Path;
-
 use proptest::prelude::*;
 use wingbox::input::aero::{
     map_to_stations, read_aero, AeroOptions, CaseSelector, HalfSelector, SurfaceSelector, TipRule,
 };
 use wingbox::input::{airfoil, avl, degengeom, text, vspaero, xflr5};
 
-fn sample(name: &str) -> Vec<u8> {
-    std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/samples").join(name)).unwrap()
-}
+mod sample_support;
+use sample_support::{sample};
 
 const SAMPLES: [&str; 12] = [
     "openvsp_hershey_panel_v6.lod",

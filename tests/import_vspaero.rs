@@ -8,33 +8,16 @@
 //! edges that rule gives for the jarc wing are checked against the DegenGeom cross-sections of
 //! the same wing, an independent source.
 
-use std::path::Path;
-
 use wingbox::input::aero::{AeroOptions, CaseSelector, HalfSelector, HalfWing, SurfaceSelector, WidthOrigin};
 use wingbox::input::degengeom::read_degengeom;
 use wingbox::input::vspaero::{matching_totals, read_history, read_lod, read_polar, LodLayout};
 
-fn sample(name: &str) -> Vec<u8> {
-    std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/samples").join(name)).unwrap()
-}
-
-fn text(name: &str) -> String {
-    String::from_utf8(sample(name)).unwrap()
-}
+mod sample_support;
+use sample_support::{sample, text, edit_line, first_lines, close};
 
 /// Replace line `n` (1-based) of `t` by `f(line)`.
-fn edit_line(t: &str, n: usize, f: impl Fn(&str) -> String) -> String {
-    t.split('\n').enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() }).collect::<Vec<_>>().join("\n")
-}
 
 /// The first `n` lines of `t`.
-fn first_lines(t: &str, n: usize) -> String {
-    t.split('\n').take(n).collect::<Vec<_>>().join("\n")
-}
-
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    (a - b).abs() <= tol
-}
 
 const JARC: &str = "jarc99_valcs1_vlm_v6.lod";
 const HERSHEY: &str = "openvsp_hershey_panel_v6.lod";

@@ -4,30 +4,16 @@
 //! Reference numbers were computed with awk from the same files (commands quoted per test). The
 //! file name holds `=`, which awk would take as a variable assignment: it is read via `<`.
 
-use std::path::Path;
-
 use wingbox::input::aero::{AeroOptions, CaseSelector, CmReference, HalfSelector, HalfWing, SurfaceSelector, WidthOrigin};
 use wingbox::input::xflr5::read_xflr5;
+
+mod sample_support;
+use sample_support::{sample, latin1, edit_line, close};
 
 const TXT: &str = "xflr5_v661_DA62_MainWing_a=0.00_v=87.97ms.txt";
 const CSV: &str = "xflr5_trimmed_csv_AoA0.csv";
 
-fn sample(name: &str) -> Vec<u8> {
-    std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/samples").join(name)).unwrap()
-}
-
 /// Latin-1 text of a sample (the TXT is not UTF-8).
-fn latin1(name: &str) -> String {
-    sample(name).iter().map(|&b| char::from(b)).collect()
-}
-
-fn edit_line(t: &str, n: usize, f: impl Fn(&str) -> String) -> String {
-    t.split('\n').enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() }).collect::<Vec<_>>().join("\n")
-}
-
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    (a - b).abs() <= tol
-}
 
 #[test]
 fn txt_is_latin1_and_decodes() {
