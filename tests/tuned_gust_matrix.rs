@@ -206,7 +206,9 @@ fn tuned_gusts_are_identical_on_one_and_two_threads() {
             .map(f64::to_bits)
             .collect()
     };
+    // 4 diagrams (MTOW, MZFW × 0 m, 6000 m) × (VC, VD) × (Δn, H, t_peak), then every case's n
     assert_eq!(tuned(&one).len(), 4 * 2 * 3 + one.cases.len());
     assert_eq!(tuned(&one), tuned(&two));
-    assert_eq!(one.cases.len(), 52);
+    // per diagram 9 Pratt cases (PRATT_MATRIX_BEFORE) + 4 tuned (±, VC and VD) = 13; 4 × 13
+    assert_eq!(one.cases.len(), 4 * 13);
 }

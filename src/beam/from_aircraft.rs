@@ -213,6 +213,7 @@ mod tests {
         assert!(s[5] > 10.0 * 1.01, "the axis is swept: s_tip = {}", s[5]);
         let rm = running_mass(&ac, &sections, &mc);
         let basis = crate::loads::LoadBasis::new(&ac, &mc);
+        // A full (300 kg) + B half full (0.5 × 900 kg)
         assert!((basis.fuel_mass_kg - 750.0).abs() < 1e-9);
         let fuel = beam_mass_kg(&s, &rm.fuel_kg_per_m);
         let structure = beam_mass_kg(&s, &rm.structure_kg_per_m);
@@ -230,7 +231,7 @@ mod tests {
         // tank A between stations 1 (2 m) and 2 (4 m) lands on those two only
         let a_only = fuel_station_masses_kg(&ac, &MassCase { fuel_fill: vec![1.0, 0.0], ..mc.clone() });
         assert!(a_only[0] == 0.0 && a_only[3] == 0.0 && a_only[1] > 0.0 && a_only[2] > 0.0);
-        assert!((a_only[1] + a_only[2] - 300.0).abs() < 1e-9);
+        assert!((a_only[1] + a_only[2] - 300.0).abs() < 1e-9, "tank A's 300 kg");
     }
 
     #[test]
