@@ -137,3 +137,22 @@ fn iterated_rows_match_the_iteration_without_shortcuts() {
     let f = |i: usize| rows.0[i].result.as_ref().unwrap().factored_wing_kg;
     assert_ne!(f(0), f(1));
 }
+
+/// Variants whose envelope inputs differ from the input's (here n_pos and the mass)
+/// build their own envelope; the others reuse the input's: every row equals a full rebuild.
+#[test]
+fn variants_that_move_the_envelope_build_their_own() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = baruna_pratt(dir.path());
+    let ev = evaluator_at(&input, &["n_pos=2.5,3", "mtow[kg]=144560,150000", "front_spar=0.18,0.2", "safety_factor=1.5,1.6"], None);
+    let mut rows = Collect(Vec::new());
+    sweep::run(&ev, Shard::all(), &mut rows, &mut |_| {}).unwrap();
+    assert_eq!(rows.0.len(), 16);
+    for i in 0..ev.spec.total {
+        assert_eq!(rows.0[i as usize], ev.row_without_shortcuts(i), "variant {i}");
+    }
+    // n_pos = 3 (variants 8…15) raises the maneuver loads: a heavier box, which the input's
+    // envelope (n_pos 2.5) would not give
+    let mass = |i: usize| rows.0[i].result.as_ref().unwrap().wing_kg;
+    assert!(mass(8) > mass(0), "{} vs {}", mass(8), mass(0));
+}

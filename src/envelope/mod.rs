@@ -13,6 +13,7 @@
 //! | `diagram.rs` | [`VnDiagram`]: one mass case at one altitude, corners and outlines |
 //! | `tuned_gust.rs` | 25.341(a) tuned discrete gust: Uds, Fg, unsteady plunge response, H search |
 //! | `matrix.rs` | [`generated_cases`]: case ids and order |
+//! | `inputs.rs` | [`EnvelopeInputs`]: the aircraft fields the envelope reads, comparable |
 //! | `us_units.rs` | lb, ft, kt, psf of the regulation texts |
 //!
 //! ```
@@ -26,6 +27,7 @@
 //! ```
 
 mod diagram;
+mod inputs;
 mod error;
 pub mod gust;
 pub mod load_factors;
@@ -37,6 +39,7 @@ pub mod us_units;
 pub use diagram::{Corner, GustLine, VnDiagram};
 pub use error::EnvelopeError;
 pub use gust::GustSpeed;
+pub use inputs::EnvelopeInputs;
 pub use load_factors::LoadFactors;
 pub use matrix::{altitude_tag, case_id, generated_cases};
 pub use speeds::CruiseDiveSpeeds;

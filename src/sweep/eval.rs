@@ -26,7 +26,9 @@ use crate::input::SheetSet;
 use crate::loads::SpanLoads;
 use crate::methods::iterate::{self, IterationSettings};
 use crate::methods::standard;
-use crate::model::{Aircraft, DesignThickness, LoadCase, Material, MethodKind};
+use crate::envelope::{Envelope, EnvelopeInputs};
+use crate::methods::cases::select_cases;
+use crate::model::{Aircraft, CasesMode, DesignThickness, LoadCase, Material, MethodKind};
 use crate::sizing::{self, Criterion, Sizing};
 use crate::sweep::spec::{SweepSpec, VaryValue};
 use crate::sweep::SweepError;
@@ -340,6 +342,9 @@ pub struct Evaluator {
     fields: Vec<Vec<Result<Field, String>>>,
     /// `--iterate`: each variant iterates loads and mass (and shares no loads).
     pub iterate: Option<IterationSettings>,
+    /// The input model's flight envelope with its inputs (none for explicit cases only, or
+    /// when it cannot be built): reused by every variant with the same envelope inputs.
+    base_envelope: Option<(EnvelopeInputs, Envelope)>,
 }
 
 impl Evaluator {
@@ -374,7 +379,12 @@ impl Evaluator {
             classes,
             fields: vec![],
             iterate,
+            base_envelope: None,
         };
+        ev.base_envelope = crate::commands::load_cases(&ev.base)
+            .ok()
+            .and_then(|(env, _)| env)
+            .map(|env| (EnvelopeInputs::of(&ev.base), env));
         let jobs: Vec<(usize, u64)> = (0..ev.spec.varies.len())
             .filter(|&v| ev.classes[v] != Class::Rebuild)
             .flat_map(|v| (0..ev.spec.varies[v].len()).map(move |k| (v, k)))
@@ -460,9 +470,22 @@ impl Evaluator {
                 }
             }
         }
-        let (_env, cases) = crate::commands::load_cases(&ac).map_err(|e| EntryError::Analysis(e.to_string()))?;
+        let cases = self.load_cases(&ac).map_err(EntryError::Analysis)?;
         let r = standard::run(&ac, cases).map_err(|e| EntryError::Analysis(e.to_string()))?;
         Ok(LoadsEntry { aircraft: ac, cases: r.cases, loads: r.loads })
+    }
+
+    /// The load cases of `ac`, as [`crate::commands::load_cases`] gives them: the generated
+    /// ones come from the input's envelope when `ac` has the same [`EnvelopeInputs`] (spar
+    /// positions, the safety factor and the stations do not change it), so that the
+    /// tuned-gust search runs once per sweep instead of once per geometry variant.
+    fn load_cases(&self, ac: &Aircraft) -> Result<Vec<LoadCase>, String> {
+        match &self.base_envelope {
+            Some((inputs, env)) if ac.cases_mode != CasesMode::Explicit && *inputs == EnvelopeInputs::of(ac) => {
+                Ok(select_cases(ac, ac.cases_mode, env.cases.clone()))
+            }
+            _ => crate::commands::load_cases(ac).map(|(_, cases)| cases).map_err(|e| e.to_string()),
+        }
     }
 
     /// Size variant `variant` (value indices `digits`) with the loads `entry` of its loads id.

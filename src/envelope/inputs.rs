@@ -1,0 +1,54 @@
+//! What the flight envelope reads from an aircraft, as one comparable value: two aircraft with
+//! equal [`EnvelopeInputs`] have identical envelopes, so a caller that sizes many variants
+//! differing only elsewhere (spar positions, safety factor, stringers, materials) builds the
+//! envelope, and its tuned-gust search, once.
+
+use crate::model::{Aircraft, GustMethod, MassCase, Regulation, SpeedInputs};
+
+/// Every field of [`Aircraft`] that [`super::build`] reads (in `load_factors`, `speeds`,
+/// `diagram`, `gust`, `tuned_gust` and `matrix`). A new field read by the envelope stage must
+/// be added here; `tests/envelope_inputs.rs` checks that the fields left out do not change the
+/// envelope and that each field kept here does.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnvelopeInputs {
+    regulation: Regulation,
+    mtow_kg: f64,
+    mzfw_kg: Option<f64>,
+    mlw_kg: Option<f64>,
+    s_ref_m2: f64,
+    mac_m: f64,
+    cl_alpha_per_rad: f64,
+    cl_max: f64,
+    cl_min: f64,
+    speeds: SpeedInputs,
+    zmo_m: Option<f64>,
+    altitudes_m: Vec<f64>,
+    n_pos: Option<f64>,
+    n_neg: Option<f64>,
+    gust_method: GustMethod,
+    mass_cases: Vec<MassCase>,
+}
+
+impl EnvelopeInputs {
+    /// The envelope inputs of `ac`.
+    pub fn of(ac: &Aircraft) -> EnvelopeInputs {
+        EnvelopeInputs {
+            regulation: ac.regulation,
+            mtow_kg: ac.mtow_kg,
+            mzfw_kg: ac.mzfw_kg,
+            mlw_kg: ac.mlw_kg,
+            s_ref_m2: ac.s_ref_m2,
+            mac_m: ac.mac_m,
+            cl_alpha_per_rad: ac.cl_alpha_per_rad,
+            cl_max: ac.cl_max,
+            cl_min: ac.cl_min,
+            speeds: ac.speeds,
+            zmo_m: ac.zmo_m,
+            altitudes_m: ac.altitudes_m.clone(),
+            n_pos: ac.n_pos,
+            n_neg: ac.n_neg,
+            gust_method: ac.gust_method,
+            mass_cases: ac.mass_cases.clone(),
+        }
+    }
+}
