@@ -52,6 +52,8 @@ pub enum Dimension {
     Area,
     /// m³
     Volume,
+    /// m⁴ (second moment of area)
+    SecondMoment,
     /// kg/m³
     Density,
     /// 1/rad
@@ -80,6 +82,7 @@ impl Dimension {
             Dimension::Moment => "N m",
             Dimension::Area => "m2",
             Dimension::Volume => "m3",
+            Dimension::SecondMoment => "m4",
             Dimension::Density => "kg/m3",
             Dimension::PerAngle => "1/rad",
             Dimension::Time => "s",
@@ -102,6 +105,7 @@ impl Dimension {
             Dimension::Moment => "a moment",
             Dimension::Area => "an area",
             Dimension::Volume => "a volume",
+            Dimension::SecondMoment => "a second moment of area",
             Dimension::Density => "a density",
             Dimension::PerAngle => "a slope per angle",
             Dimension::Time => "a time",

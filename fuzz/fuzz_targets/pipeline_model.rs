@@ -80,7 +80,7 @@ pub fn model(u: &mut Unstructured) -> Result<wingbox::model::Aircraft> {
     }
     ac.buckling.k_skin = num(u, 0.5, 10.0)?;
     ac.buckling.k_web = num(u, 0.5, 10.0)?;
-    ac.buckling.k_rib = num(u, 0.5, 10.0)?;
+    ac.buckling.k_rib = Some(num(u, 0.5, 10.0)?);
     ac.min_gauge.skin_m = num(u, 1e-4, 5e-3)?;
     ac.min_gauge.web_m = num(u, 1e-4, 5e-3)?;
     ac.min_gauge.rib_m = num(u, 1e-4, 5e-3)?;

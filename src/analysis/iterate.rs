@@ -69,11 +69,20 @@ fn wing_mass_kg(ac: &Aircraft, m: &[f64]) -> f64 {
 }
 
 /// Iterate sizing and loads on `ac` for `cases` until the wing mass settles.
+///
+/// Rounding to gauges makes the sizing a step function of the mass, so the iteration can land
+/// on a cycle: the mass laws it uses repeat exactly (heavier ribs relieve the bay loads that
+/// sized them, and the next sizing rounds down). A repeat is detected, and the cycle's sizing
+/// with the largest sized mass is taken (the lightest mass in its loads, so the least inertia
+/// relief: conservative for both the structure and its mass), with a warning; it counts as
+/// converged, since no further iteration changes anything.
 pub fn iterate(ac: &Aircraft, cases: &[LoadCase], settings: IterationSettings) -> Result<Iterated> {
     let mut current = ac.clone();
     let mut history = Vec::new();
+    let mut used_laws: Vec<Vec<f64>> = Vec::new();
     let mut converged = false;
     let mut result = standard::run(&current, cases.to_vec())?;
+    let mut cycle_note = None;
     for k in 1..=settings.max_iterations.max(1) {
         let used: Vec<f64> = current.stations.iter().map(|s| s.mass_kg_per_m).collect();
         let sized = sized_running_mass(&current, &result);
@@ -85,7 +94,32 @@ pub fn iterate(ac: &Aircraft, cases: &[LoadCase], settings: IterationSettings) -
             wing_mass_sized_kg: m_sized,
             relative_change: change,
         });
-        if change.abs() < settings.tolerance {
+        used_laws.push(used);
+        if change.abs() <= settings.tolerance {
+            converged = true;
+            break;
+        }
+        if let Some(j) = used_laws.iter().position(|law| *law == sized) {
+            // iterations j+1..=k repeat: take the one that sized the most
+            let cycle = &history[j..];
+            let best =
+                (0..cycle.len()).max_by(|&a, &b| cycle[a].wing_mass_sized_kg.total_cmp(&cycle[b].wing_mass_sized_kg));
+            let best = j + best.unwrap_or(0);
+            for (st, m) in current.stations.iter_mut().zip(&used_laws[best]) {
+                st.mass_kg_per_m = *m;
+            }
+            if best + 1 != k {
+                result = standard::run(&current, cases.to_vec())?;
+            }
+            cycle_note = Some(format!(
+                "mass iteration: the gauges alternate between {} sizings (iterations {}–{}, wing {:.1}–{:.1} kg); iteration {} is taken, the one that sized the most (its loads have the least inertia relief)",
+                k - j,
+                j + 1,
+                k,
+                cycle.iter().map(|h| h.wing_mass_sized_kg).fold(f64::INFINITY, f64::min),
+                cycle.iter().map(|h| h.wing_mass_sized_kg).fold(0.0, f64::max),
+                best + 1
+            ));
             converged = true;
             break;
         }
@@ -97,6 +131,7 @@ pub fn iterate(ac: &Aircraft, cases: &[LoadCase], settings: IterationSettings) -
         }
         result = standard::run(&current, cases.to_vec())?;
     }
+    result.warnings.extend(cycle_note);
     if !converged {
         result.warnings.push(format!(
             "mass iteration did not converge in {} iterations (last change {:.2e}, tolerance {:.1e})",

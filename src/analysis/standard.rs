@@ -44,7 +44,7 @@ pub fn run(ac: &Aircraft, cases: Vec<LoadCase>) -> Result<StandardResult, Error>
             ));
         }
     }
-    let sizing = sizing::size(ac, &loads);
+    let sizing = sizing::size(ac, &cases, &loads);
     // no NaN or infinity reaches a workbook: name the quantity and station instead
     crate::analysis::finite::check_finite_results(ac, &cases, &loads, &sizing, &Default::default())?;
     warnings.extend(sizing.warnings.iter().cloned());

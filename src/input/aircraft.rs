@@ -17,7 +17,7 @@ use crate::model::{
     material::{material_key, BASES},
     Aircraft, BoxLayout, BucklingCoefficients, CarryOverLift, CasesMode, ComponentGauges, ComponentMaterials, FuelTank,
     GustMethod, LiftScaling, LoadCaseSpec, MachinedPlate, MassCase, Material, MethodKind, PointMass, Regulation,
-    SpeedInputs, StandardGauges, Station, Stiffening,
+    RibStiffeners, SpeedInputs, StandardGauges, Station, Stiffening,
 };
 
 pub use crate::model::limits::MAX_STATIONS;
@@ -54,12 +54,13 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         stringer_area_m2: p.value("stringer_area", &at)?,
         rib_pitch_m: p.value("rib_pitch", &at)?,
         web_stiffener_pitch_m: p.checked("web_stiffener_pitch", &at)?,
+        rib_stiffeners: rib_stiffeners(&p, &at)?,
     };
     let materials = component_materials(&p, &at, &read_materials(sheets)?)?;
     let buckling = BucklingCoefficients {
         k_skin: p.value("k_skin", &at)?,
         k_web: p.value("k_web", &at)?,
-        k_rib: p.value("k_rib", &at)?,
+        k_rib: p.checked("k_rib", &at)?,
     };
     let min_gauge = ComponentGauges {
         skin_m: p.value("min_gauge_skin", &at)?,
@@ -120,6 +121,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         buckling,
         min_gauge,
         gauges: lists.gauges,
+        fuel_density_kg_m3: p.value("fuel_density", &at)?,
         plate: MachinedPlate { threshold_m: p.value("plate_threshold", &at)?, step_m: p.value("machining_step", &at)? },
         mass_factors,
         wing_lift_fraction,
@@ -221,6 +223,29 @@ fn box_layout(p: &Parameters, at: &Location) -> Result<BoxLayout, InputError> {
     }
     let reference_axis_frac = p.checked("reference_axis", at)?.unwrap_or(0.5 * (front + rear));
     Ok(BoxLayout { front_spar_frac: front, rear_spar_frac: rear, reference_axis_frac })
+}
+
+/// Rib stiffeners: `rib_stiffener_pitch` with its `rib_stiffener_area` and
+/// `rib_stiffener_inertia` (both needed once the pitch is given, and only then).
+fn rib_stiffeners(p: &Parameters, at: &Location) -> Result<Option<RibStiffeners>, InputError> {
+    let pitch: Option<f64> = p.checked("rib_stiffener_pitch", at)?;
+    let area: Option<f64> = p.checked("rib_stiffener_area", at)?;
+    let inertia: Option<f64> = p.checked("rib_stiffener_inertia", at)?;
+    match (pitch, area, inertia) {
+        (Some(pitch_m), Some(area_m2), Some(inertia_m4)) => Ok(Some(RibStiffeners { pitch_m, area_m2, inertia_m4 })),
+        (None, None, None) => Ok(None),
+        (Some(_), _, _) => Err(InputError::new(
+            p.location_or("rib_stiffener_pitch", at),
+            "rib_stiffener_pitch needs rib_stiffener_area and rib_stiffener_inertia (the stiffener's section) as well",
+        )),
+        _ => {
+            let given = if area.is_some() { "rib_stiffener_area" } else { "rib_stiffener_inertia" };
+            Err(InputError::new(
+                p.location_or(given, at),
+                format!("{given} is given without rib_stiffener_pitch: give the pitch, or leave the stiffener out"),
+            ))
+        }
+    }
 }
 
 /// The material of each component: a name from the `Materials` sheet or the built-in library.
@@ -712,9 +737,9 @@ mod tests {
     #[test]
     fn defaults_come_from_the_catalogue_and_derived_ones_are_warned() {
         let ac = build_aircraft(&sheets(&[]), "t", Path::new(".")).unwrap();
-        // catalogue values: safety factor 1.5 (25.303), spars 0.20/0.65, k 3.62/4.83/3.62
+        // catalogue values: safety factor 1.5 (25.303), spars 0.20/0.65, k 3.62/4.83, no k_rib (the panel's own)
         assert_eq!((ac.safety_factor, ac.layout.front_spar_frac, ac.layout.rear_spar_frac), (1.5, 0.20, 0.65));
-        assert_eq!((ac.buckling.k_skin, ac.buckling.k_web, ac.buckling.k_rib), (3.62, 4.83, 3.62));
+        assert_eq!((ac.buckling.k_skin, ac.buckling.k_web, ac.buckling.k_rib), (3.62, 4.83, None));
         assert_eq!(ac.altitudes_m, vec![0.0]);
         // derived: mac = S/b = 2 m, cl_max 1.4 and cl_min = −0.8·1.4 with warnings, mid-box axis
         assert_eq!(ac.mac_m, 2.0);

@@ -28,9 +28,9 @@ pub struct Unit {
 use crate::si::{DEGREE_RAD as DEG_RAD, FOOT_M, INCH_M, KNOT_MPS, POUND_FORCE_N, POUND_KG, SLUG_KG, US_GALLON_M3};
 
 /// Normalise a unit string: trim, drop `^`, treat `·`, `*`, `-` between letters and
-/// repeated spaces as one space, and map `²`/`³` to 2/3.
+/// repeated spaces as one space, and map `²`/`³`/`⁴` to 2/3/4.
 fn normalise(unit: &str) -> String {
-    let mut s = unit.trim().replace(['²'], "2").replace(['³'], "3").replace('^', "");
+    let mut s = unit.trim().replace(['²'], "2").replace(['³'], "3").replace(['⁴'], "4").replace('^', "");
     s = s.replace(['·', '*', '⋅'], " ");
     let s = s.split_whitespace().collect::<Vec<_>>().join(" ");
     s
@@ -129,6 +129,11 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
         "cm2" => u(Area, 1e-4),
         "ft2" | "sq ft" | "sqft" => u(Area, FOOT_M * FOOT_M),
         "in2" | "sq in" | "sqin" => u(Area, INCH_M * INCH_M),
+        // second moment of area
+        "m4" => u(SecondMoment, 1.0),
+        "mm4" => u(SecondMoment, 1e-12),
+        "cm4" => u(SecondMoment, 1e-8),
+        "in4" => u(SecondMoment, INCH_M * INCH_M * INCH_M * INCH_M),
         // volume
         "m3" => u(Volume, 1.0),
         "l" | "litre" | "liter" | "litres" | "liters" => u(Volume, 1e-3),
@@ -266,6 +271,8 @@ mod tests {
             ("ft2", Area, 0.09290304),
             ("in2", Area, 0.00064516),
             ("mm2", Area, 1e-6),
+            ("mm4", SecondMoment, 1e-12),
+            ("in4", SecondMoment, 4.162_314_256e-7),
             ("m3", Volume, 1.0),
             ("L", Volume, 0.001),
             ("gal", Volume, 0.003785411784),

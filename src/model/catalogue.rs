@@ -513,13 +513,46 @@ pub const CATALOGUE: &[Param] = &[
     Param::new(
         "k_rib",
         Number(D::Dimensionless),
-        Value(3.62),
-        "rib crushing buckling coefficient, E-form (default 3.62)",
+        Absent,
+        "rib crushing buckling coefficient K in σcr = K E (t/h)² (default: the simply supported rib panel's own, docs/method.md §7.5)",
     )
     .range(Range::Positive)
-    .inputs("-", "Rib buckling coefficient, σcr = K E (t/h)²")
+    .inputs("-", "Rib crushing buckling coefficient, σcr = K E (t/h)² (empty = the simply supported panel h × b or h × stiffener pitch: 0.904 (1 + (h/b)²)² for a wide rib)")
     .named()
-    .field(Sweep::Sizing, |ac| F::Number(ac.buckling.k_rib), |ac, v| set_number(&mut ac.buckling.k_rib, v)),
+    .field(
+        Sweep::Sizing,
+        |ac| F::Optional(ac.buckling.k_rib),
+        |ac, v| {
+            if let F::Optional(x) = v {
+                ac.buckling.k_rib = *x;
+            }
+        },
+    ),
+    Param::new("rib_stiffener_pitch", Number(D::Length), Absent, "rib vertical stiffener pitch (default none)")
+        .range(Range::Positive)
+        .inputs("m", "Rib vertical stiffener pitch along the chord (empty = unstiffened rib webs)")
+        .named()
+        .get(|ac| F::Optional(ac.stiffening.rib_stiffeners.map(|s| s.pitch_m))),
+    Param::new("rib_stiffener_area", Number(D::Area), Absent, "area of one rib stiffener (with rib_stiffener_pitch)")
+        .range(Range::Positive)
+        .inputs("m2", "Cross-section area of one rib stiffener")
+        .named()
+        .get(|ac| F::Optional(ac.stiffening.rib_stiffeners.map(|s| s.area_m2))),
+    Param::new(
+        "rib_stiffener_inertia",
+        Number(D::SecondMoment),
+        Absent,
+        "second moment of one rib stiffener about its axis parallel to the web (with rib_stiffener_pitch)",
+    )
+    .range(Range::Positive)
+    .inputs("m4", "Second moment of area of one rib stiffener about its axis parallel to the web (its column stiffness between the covers)")
+    .named()
+    .get(|ac| F::Optional(ac.stiffening.rib_stiffeners.map(|s| s.inertia_m4))),
+    Param::new("fuel_density", Number(D::Density), Value(804.0), "fuel density for the head on tank-end ribs (default 804 kg/m³, Jet A)")
+        .range(Range::Positive)
+        .inputs("kg/m3", "Fuel density for the fuel head on tank-end ribs (804 kg/m³: Jet A at 15 °C, ASTM D1655 range 775–840)")
+        .named()
+        .field(Sweep::Sizing, |ac| F::Number(ac.fuel_density_kg_m3), |ac, v| set_number(&mut ac.fuel_density_kg_m3, v)),
     Param::new("min_gauge_skin", Number(D::Length), Value(0.5e-3), "minimum skin gauge (default 0.5 mm)")
         .range(Range::Positive)
         .inputs("m", "Minimum skin gauge")

@@ -259,6 +259,19 @@ pub struct Stiffening {
     pub rib_pitch_m: f64,
     /// Spar-web vertical stiffener pitch \[m\] (None = unstiffened).
     pub web_stiffener_pitch_m: Option<f64>,
+    /// Rib vertical stiffeners (None = unstiffened rib webs).
+    pub rib_stiffeners: Option<RibStiffeners>,
+}
+
+/// Vertical rib stiffeners (from cover to cover), equally spaced along the chord.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RibStiffeners {
+    /// Pitch d along the chord \[m\].
+    pub pitch_m: f64,
+    /// Cross-section area of one stiffener \[m²\].
+    pub area_m2: f64,
+    /// Second moment of one stiffener about its axis parallel to the web \[m⁴\].
+    pub inertia_m4: f64,
 }
 
 /// Materials of each component.
@@ -291,8 +304,9 @@ pub struct BucklingCoefficients {
     pub k_skin: f64,
     /// Spar web in shear (4.83 = k_s 5.35 simply supported, long plate).
     pub k_web: f64,
-    /// Rib web under crushing (3.62).
-    pub k_rib: f64,
+    /// Rib web under crushing, a user's K in σ_cr = K E (t/h)² (None: the simply supported
+    /// panel's own coefficient, docs/method.md §7.5).
+    pub k_rib: Option<f64>,
 }
 
 /// A thickness per component \[m\] (minimum gauges).
@@ -417,6 +431,8 @@ pub struct Aircraft {
     pub gauges: StandardGauges,
     /// Machined plate: thick covers and webs (rounding up to a machining step).
     pub plate: MachinedPlate,
+    /// Fuel density for the fuel head on tank-end ribs \[kg/m³\].
+    pub fuel_density_kg_m3: f64,
     /// Non-optimum and secondary mass factors on the sized box.
     pub mass_factors: MassFactors,
     /// Share of n·W carried by the two wing panels.

@@ -148,7 +148,7 @@ fn parameter_limits(ac: &Aircraft, o: &Origin, f: &mut Findings) {
         ("n_neg", ac.n_neg, 0.0),
         ("k_skin", Some(ac.buckling.k_skin), MIN_COEFFICIENT),
         ("k_web", Some(ac.buckling.k_web), MIN_COEFFICIENT),
-        ("k_rib", Some(ac.buckling.k_rib), MIN_COEFFICIENT),
+        ("k_rib", ac.buckling.k_rib, MIN_COEFFICIENT),
     ] {
         if let Some(v) = v {
             f.sane(p(name), name, v, min, MAX_COEFFICIENT, "");

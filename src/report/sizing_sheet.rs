@@ -99,6 +99,12 @@ fn short(c: Criterion) -> &'static str {
         Criterion::ShearStrength => "strength",
         Criterion::RibBuckling => "buckling",
         Criterion::RibCrushingStrength => "crushing",
+        Criterion::RibShearStrength => "shear",
+        Criterion::RibShearBuckling => "shear_buckling",
+        Criterion::RibCombinedBuckling => "combined",
+        Criterion::RibFuelPressure => "fuel_pressure",
+        Criterion::RibStiffenerColumn => "stiffener_column",
+        Criterion::RibStiffenerStrength => "stiffener_strength",
         Criterion::MinimumGauge => "min_gauge",
     }
 }
@@ -113,12 +119,34 @@ const COVER_CRITERIA: [Criterion; 7] = [
     Criterion::MinimumGauge,
 ];
 const WEB_CRITERIA: [Criterion; 3] = [Criterion::ShearBuckling, Criterion::ShearStrength, Criterion::MinimumGauge];
-const RIB_CRITERIA: [Criterion; 3] = [Criterion::RibBuckling, Criterion::RibCrushingStrength, Criterion::MinimumGauge];
+const RIB_CRITERIA: [Criterion; 7] = [
+    Criterion::RibBuckling,
+    Criterion::RibCrushingStrength,
+    Criterion::RibShearStrength,
+    Criterion::RibShearBuckling,
+    Criterion::RibCombinedBuckling,
+    Criterion::RibFuelPressure,
+    Criterion::MinimumGauge,
+];
+const STIFFENED_RIB_CRITERIA: [Criterion; 9] = [
+    Criterion::RibBuckling,
+    Criterion::RibCrushingStrength,
+    Criterion::RibShearStrength,
+    Criterion::RibShearBuckling,
+    Criterion::RibCombinedBuckling,
+    Criterion::RibFuelPressure,
+    Criterion::RibStiffenerColumn,
+    Criterion::RibStiffenerStrength,
+    Criterion::MinimumGauge,
+];
 
-fn criteria(key: &str) -> &'static [Criterion] {
+/// The criteria of a component, in column order (the rib's stiffener checks when `ac` has rib
+/// stiffeners).
+fn criteria(key: &str, ac: &Aircraft) -> &'static [Criterion] {
     match key {
         "skin_upper" | "skin_lower" => &COVER_CRITERIA,
         "web_front" | "web_rear" => &WEB_CRITERIA,
+        _ if ac.stiffening.rib_stiffeners.is_some() => &STIFFENED_RIB_CRITERIA,
         _ => &RIB_CRITERIA,
     }
 }
@@ -186,15 +214,15 @@ fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxErr
     ws.set_freeze_panes(1, 1)?;
     print_setup(ws, Some((0, 0)), 4, true)?;
     ws.autofilter(0, 0, sz_layout.row(n.max(1) - 1), specs.len() as u16 - 1)?;
-    highlight_governing(ws, &sz_layout, n)?;
+    highlight_governing(ws, cx.ac, &sz_layout, n)?;
     Ok(sz_layout)
 }
 
 /// Highlight the governing criterion of each component on every row of the Sizing table.
-fn highlight_governing(ws: &mut Worksheet, sz_layout: &TableLayout, n: usize) -> Result<(), XlsxError> {
+fn highlight_governing(ws: &mut Worksheet, ac: &Aircraft, sz_layout: &TableLayout, n: usize) -> Result<(), XlsxError> {
     let hi = Format::new().set_bold().set_background_color("#C6EFCE").set_font_color("#006100");
     for (key, _) in COMPONENTS {
-        let crits = criteria(key);
+        let crits = criteria(key, ac);
         let first = sz_layout.col(&format!("{key}_{}", short(crits[0]))).unwrap_or(0);
         let last = sz_layout.col(&format!("{key}_{}", short(crits[crits.len() - 1]))).unwrap_or(0);
         let req = col_letter(sz_layout.col(&format!("{key}_required")).unwrap_or(0) as usize);
@@ -390,12 +418,13 @@ impl CriterionColumn {
 /// `column` gives; returns their keys with the criterion names.
 fn criterion_columns<'a>(
     specs: &mut Vec<Spec<'a>>,
+    ac: &Aircraft,
     key: &str,
     comp: &'a [ComponentResult],
     column: impl Fn(Criterion) -> CriterionColumn,
 ) -> Vec<(String, &'static str)> {
     let mut crit_keys = Vec::new();
-    for &crit in criteria(key) {
+    for &crit in criteria(key, ac) {
         let k = format!("{key}_{}", short(crit));
         let CriterionColumn { note, template } = column(crit);
         specs.push(Spec::formula(Column::new(&k, "mm", F::Fixed(3), &note), template, move |s| {
@@ -443,7 +472,7 @@ impl<'a> ComponentColumns<'a> {
             panel_c,
         ));
         let a_ref = format!("{{{smeared}}}");
-        criterion_columns(specs, key, comp, |crit| {
+        criterion_columns(specs, cx.ac, key, comp, |crit| {
             match crit {
                 Criterion::CompressionStrength => CriterionColumn::new(
                     format!("{name} needed for compression strength: N/t_e ≤ Fcy → t = max(N/Fcy − a, 0), ultimate (docs/method.md §7.3)"),
@@ -499,7 +528,7 @@ impl<'a> ComponentColumns<'a> {
                 )
             },
         ));
-        criterion_columns(specs, key, comp, |crit| {
+        criterion_columns(specs, cx.ac, key, comp, |crit| {
             match crit {
                 Criterion::ShearBuckling => CriterionColumn::new(
                     format!("{name} needed against shear buckling: τ = q/t ≤ K E (t/d)² → t = (|q| d²/(K E))^(1/3) (NACA TN 3781; docs/method.md §7.4)"),
@@ -559,16 +588,120 @@ impl<'a> ComponentColumns<'a> {
             "({M_abs}*1000)^2*rib_pitch*{depth}*{t_e_mean}/1000*{box_width_normal}/(2*(E_skin_upper+E_skin_lower)/2*{I_cover}^2)/1000",
             move |s| sz.loads.f_crush[s].0 * 1e-3,
         ));
-        criterion_columns(specs, key, comp, |crit| {
-            match crit {
-                Criterion::RibBuckling => CriterionColumn::new(
-                    "Rib needed against buckling under the crushing load: F/(t b) ≤ K E (t/h)² → t = (F h²/(K E b))^(1/3) (docs/method.md §7.5)",
-                    "({F_crush}*1000*{depth}^2/(k_rib*E_rib*{box_width_normal}))^(1/3)*1000",
-                ),
-                Criterion::RibCrushingStrength => CriterionColumn::new("Rib needed for compressive strength: F/(t b) ≤ Fcy → t = F/(b Fcy)", "{F_crush}*1000/({box_width_normal}*Fcy_rib)*1000"),
-                _ => CriterionColumn::new("Minimum rib gauge", "min_gauge_rib*1000"),
+        self.rib_panel_columns(specs);
+        criterion_columns(specs, cx.ac, key, comp, rib_criterion_column)
+    }
+
+    /// The rib's panel and its other loads: the panel width, the buckling coefficients, the bay
+    /// shear, the fuel head and, when stiffened, the stiffener load and capacities.
+    fn rib_panel_columns(&self, specs: &mut Vec<Spec<'a>>) {
+        let cx = self.cx;
+        let (ac, r, ids) = (cx.ac, cx.r, cx.ids);
+        let (sz, sections) = (&r.sizing, &r.sizing.sections);
+        let panel = move |s: usize| crate::sizing::ribs::RibPanel::of(ac, &sections[s]);
+        let w_template = if ac.stiffening.rib_stiffeners.is_some() {
+            "MIN(rib_stiffener_pitch,{box_width_normal})"
+        } else {
+            "{box_width_normal}"
+        };
+        specs.push(Spec::formula(
+            Column::new("w_rib", "m", F::Fixed(4), "Width w of one rib web panel across the crushing load: the rib stiffener pitch, else the box width b⊥ (docs/method.md §7.5)"),
+            w_template,
+            move |s| panel(s).panel_width_m(),
+        ));
+        let k_template = match ac.buckling.k_rib {
+            Some(_) => "k_rib".to_string(),
+            None => {
+                let r = "({depth}/{w_rib})";
+                let m0 = format!("MAX(1,INT({r}))");
+                format!("PI()^2/(12*(1-nu_rib^2))*{r}^2*MIN(({m0}/{r}+{r}/{m0})^2,(({m0}+1)/{r}+{r}/({m0}+1))^2)")
             }
-        })
+        };
+        specs.push(Spec::formula(
+            Column::new("K_rib", "-", F::Fixed(4), "Rib crushing buckling coefficient K of σcr = K E (t/h)²: k_rib when given, else the simply supported panel h long in the load direction and w wide, K = π²/(12(1 − ν²)) (h/w)² min over m of (m w/h + h/(m w))², the wide column 0.904 (1 + (h/w)²)² for h < w (Timoshenko & Gere §9.2; docs/method.md §7.5)"),
+            k_template,
+            move |s| {
+                let p = panel(s);
+                p.crushing_constant_pa_per_m2() * p.depth_m * p.depth_m / p.material.e_pa
+            },
+        ));
+        specs.push(Spec::formula(
+            Column::new("K_s_rib", "-", F::Fixed(4), "Rib web shear buckling coefficient of τcr = K_s E (t/b_short)², b_short = min(h, w): K_s = π²/(12(1 − ν²)) (5.35 + 4 (b_short/b_long)²), simply supported (Timoshenko & Gere §9.7; docs/method.md §7.5)"),
+            "PI()^2/(12*(1-nu_rib^2))*(5.35+4*(MIN({depth},{w_rib})/MAX({depth},{w_rib}))^2)",
+            move |s| {
+                let p = panel(s);
+                let short = p.depth_m.min(p.panel_width_m());
+                p.shear_constant_pa_per_m2() * short * short / p.material.e_pa
+            },
+        ));
+        specs.push(Spec::value(
+            Column::new("V_rib", "kN", F::Grouped(3), "Rib shear at each spar, the largest over the cases of V_r = |V(y − s/2) − V(y + s/2)|/2: half the net air and inertia load of the rib's bay (one rib pitch centred on it, clipped at the side of body) carried to each spar (Niu, Airframe Structural Design §5.3; docs/method.md §7.5)"),
+            move |s| (sz.loads.rib[s].shear_n * 1e-3).into(),
+        ));
+        specs.push(Spec::value(Column::new("V_rib_case", "", F::General, "Case of V_rib"), move |s| {
+            if sz.loads.rib[s].shear_n > 0.0 {
+                ids[sz.loads.rib[s].shear_case].into()
+            } else {
+                Value::Empty
+            }
+        }));
+        specs.push(Spec::value(
+            Column::new("p_fuel", "kPa", F::Fixed(3), "Ultimate fuel head on the rib nearest each tank end, p = ρ_fuel SF |n| g h over the full box depth, the largest over the cases with fuel in that tank (14 CFR 25.963(a); docs/method.md §7.5); 0 elsewhere"),
+            move |s| (sz.loads.rib[s].fuel_pressure_pa * 1e-3).into(),
+        ));
+        specs.push(Spec::value(Column::new("p_fuel_case", "", F::General, "Case of p_fuel"), move |s| {
+            let l = &sz.loads.rib[s];
+            if l.fuel_pressure_pa > 0.0 {
+                ids[l.fuel_case].into()
+            } else {
+                Value::Empty
+            }
+        }));
+        specs.push(Spec::formula(
+            Column::new("beta_rib", "-", F::Fixed(4), "β of the largest plate bending stress σ = β p b_short²/t² of one rib web panel h × w under pressure, simply supported (Roark, Formulas for Stress and Strain, Table 11.4 case 1a, linear between its side ratios a/b, in b/a from 5 to the strip's 0.75)"),
+            roark_beta_template("(MAX({depth},{w_rib})/MIN({depth},{w_rib}))"),
+            move |s| {
+                let p = panel(s);
+                crate::sizing::plates::pressure_stress_coefficient(p.depth_m, p.panel_width_m())
+            },
+        ));
+        if ac.stiffening.rib_stiffeners.is_some() {
+            self.rib_stiffener_columns(specs);
+        }
+    }
+
+    /// A stiffened rib: the axial load of one stiffener and its Euler and yield capacities.
+    fn rib_stiffener_columns(&self, specs: &mut Vec<Spec<'a>>) {
+        let cx = self.cx;
+        let (ac, r) = (cx.ac, cx.r);
+        let (sz, sections) = (&r.sizing, &r.sizing.sections);
+        let st = ac.stiffening.rib_stiffeners;
+        specs.push(Spec::formula(
+            Column::new(
+                "P_stiffener",
+                "kN",
+                F::Grouped(3),
+                "Axial load of one rib stiffener: the crushing load of its pitch, P = F w/b⊥ (docs/method.md §7.5)",
+            ),
+            "{F_crush}*{w_rib}/{box_width_normal}",
+            move |s| {
+                sz.loads.f_crush[s].0 * st.map_or(0.0, |x| x.pitch_m.min(sections[s].width_m)) / sections[s].width_m
+                    * 1e-3
+            },
+        ));
+        specs.push(Spec::formula(
+            Column::new("P_cr_stiffener", "kN", F::Grouped(3), "Euler load of one rib stiffener, a pinned column between the covers: P_cr = π² E I/h² (Timoshenko & Gere §2.1)"),
+            "PI()^2*E_rib*rib_stiffener_inertia/{depth}^2/1000",
+            move |s| {
+                let h = sections[s].depth_m;
+                std::f64::consts::PI.powi(2) * ac.materials.rib.e_pa * st.map_or(0.0, |x| x.inertia_m4) / (h * h) * 1e-3
+            },
+        ));
+        specs.push(Spec::formula(
+            Column::new("P_y_stiffener", "kN", F::Grouped(3), "Compressive yield load of one rib stiffener, Fcy A"),
+            "Fcy_rib*rib_stiffener_area/1000",
+            move |_| ac.materials.rib.fcy_pa * st.map_or(0.0, |x| x.area_m2) * 1e-3,
+        ));
     }
 
     /// What follows the criteria of a component: the largest requirement and the sized thickness
@@ -622,7 +755,7 @@ impl<'a> ComponentColumns<'a> {
             }
             "web_front" => format!("IF({{{gov}}}=\"minimum gauge\",\"\",{{front_load_case}})"),
             "web_rear" => format!("IF({{{gov}}}=\"minimum gauge\",\"\",{{rear_load_case}})"),
-            _ => format!("IF({{{gov}}}=\"minimum gauge\",\"\",{{M_abs_case}})"),
+            _ => rib_case_template(&format!("{{{gov}}}"), ""),
         };
         specs.push(Spec::formula(
             Column::new(
@@ -642,6 +775,66 @@ impl<'a> ComponentColumns<'a> {
                 move |s| covers_te(cx, key, comp[s].thickness_m) * 1e3,
             ));
         }
+    }
+}
+
+/// β of Roark Table 11.4 case 1a at the side ratio `r` (≥ 1) as nested IFs over the table of
+/// `sizing::plates`, linear between its entries and in 1/r beyond the last finite one.
+fn roark_beta_template(r: &str) -> String {
+    let t = &crate::sizing::plates::ROARK_11_4_1A;
+    let mut out = String::new();
+    let mut close = 0;
+    for w in t.windows(2) {
+        let ((r0, b0), (r1, b1)) = (w[0], w[1]);
+        if r1.is_infinite() {
+            out.push_str(&format!("{b0}+(1/{r0}-1/{r})/(1/{r0})*({b1}-{b0})"));
+        } else {
+            out.push_str(&format!("IF({r}<={r1},{b0}+({r}-{r0})/({r1}-{r0})*({b1}-{b0}),"));
+            close += 1;
+        }
+    }
+    out.push_str(&")".repeat(close));
+    out
+}
+
+/// The required-thickness column of a rib criterion.
+fn rib_criterion_column(crit: Criterion) -> CriterionColumn {
+    let t_c = "({F_crush}*1000*{depth}^2/({K_rib}*E_rib*{box_width_normal}))^(1/3)*1000";
+    let t_s = "({V_rib}*1000*MIN({depth},{w_rib})^2/({depth}*{K_s_rib}*E_rib))^(1/3)*1000";
+    match crit {
+        Criterion::RibBuckling => CriterionColumn::new(
+            "Rib needed against buckling under the crushing load: F/(t b) ≤ K E (t/h)² → t = (F h²/(K E b))^(1/3) (docs/method.md §7.5)",
+            t_c,
+        ),
+        Criterion::RibCrushingStrength => CriterionColumn::new(
+            "Rib needed for compressive strength: F/(t b) ≤ Fcy → t = F/(b Fcy)",
+            "{F_crush}*1000/({box_width_normal}*Fcy_rib)*1000",
+        ),
+        Criterion::RibShearStrength => CriterionColumn::new(
+            "Rib needed for shear strength: V_r/(h t) ≤ Fsu → t = V_r/(h Fsu)",
+            "{V_rib}*1000/({depth}*Fsu_rib)*1000",
+        ),
+        Criterion::RibShearBuckling => CriterionColumn::new(
+            "Rib needed against web shear buckling: V_r/(h t) ≤ K_s E (t/b_short)² → t = (V_r b_short²/(h K_s E))^(1/3) (docs/method.md §7.5)",
+            t_s,
+        ),
+        Criterion::RibCombinedBuckling => CriterionColumn::new(
+            "Rib needed against crushing and shear buckling together, R_c + R_s² = 1 with R_c = (t_c/t)³, R_s = (t_s/t)³ (t_c, t_s the buckling columns before): t³ = (t_c³ + √(t_c⁶ + 4 t_s⁶))/2 (Bruhn C5.15; docs/method.md §7.5)",
+            "(({rib_buckling}^3+SQRT({rib_buckling}^6+4*{rib_shear_buckling}^6))/2)^(1/3)",
+        ),
+        Criterion::RibFuelPressure => CriterionColumn::new(
+            "Rib needed against the fuel head, a simply supported panel: β p b_short²/t² ≤ Ftu → t = b_short √(β p/Ftu) (Roark Table 11.4 case 1a; 14 CFR 25.963(a); docs/method.md §7.5)",
+            "MIN({depth},{w_rib})*SQRT({beta_rib}*{p_fuel}*1000/Ftu_rib)*1000",
+        ),
+        Criterion::RibStiffenerColumn => CriterionColumn::new(
+            "Rib stiffener column, P ≤ π² E I/h²: asks nothing of the web (0; its margin is on Margins)",
+            "0",
+        ),
+        Criterion::RibStiffenerStrength => CriterionColumn::new(
+            "Rib stiffener strength, P ≤ Fcy A: asks nothing of the web (0; its margin is on Margins)",
+            "0",
+        ),
+        _ => CriterionColumn::new("Minimum rib gauge", "min_gauge_rib*1000"),
     }
 }
 
@@ -666,22 +859,59 @@ fn margin_template(key: &str, crit: Criterion, t: &str, te: &str, f: &str) -> St
         }
         Criterion::TensionStrength => format!("IF({nt}>0,Ftu_{key}/({nt}*1000/({te}))-1,\"\")"),
         Criterion::TensionYieldLimit => format!("IF({nt}>0,Fty_{key}/({nt}*1000/({te})/safety_factor)-1,\"\")"),
-        Criterion::StringerCompression => format!(
-            "IF(smeared_stringer>0,IF({nc}>0,Fcy_stringer/(E_stringer/E_{key}*{nc}*1000/({te}))-1,\"\"),\"\")"
-        ),
-        Criterion::StringerTension => format!(
-            "IF(smeared_stringer>0,IF({nt}>0,Ftu_stringer/(E_stringer/E_{key}*{nt}*1000/({te}))-1,\"\"),\"\")"
-        ),
+        Criterion::StringerCompression => {
+            format!("IF(smeared_stringer>0,IF({nc}>0,Fcy_stringer/(E_stringer/E_{key}*{nc}*1000/({te}))-1,\"\"),\"\")")
+        }
+        Criterion::StringerTension => {
+            format!("IF(smeared_stringer>0,IF({nt}>0,Ftu_stringer/(E_stringer/E_{key}*{nt}*1000/({te}))-1,\"\"),\"\")")
+        }
         Criterion::ShearBuckling => format!("IF({q}>0,k_web*E_spar*({t}/1000/{d})^2/({q}*1000/({t}/1000))-1,\"\")"),
         Criterion::ShearStrength => format!("IF({q}>0,Fsu_spar/({q}*1000/({t}/1000))-1,\"\")"),
-        Criterion::RibBuckling => format!(
-            "IF({f}>0,k_rib*E_rib*({t}/1000/{{Sizing!depth}})^2/({f}*1000/({t}/1000*{{Sizing!box_width_normal}}))-1,\"\")"
-        ),
-        Criterion::RibCrushingStrength => {
-            format!("IF({f}>0,Fcy_rib/({f}*1000/({t}/1000*{{Sizing!box_width_normal}}))-1,\"\")")
-        }
         Criterion::MinimumGauge => "\"\"".into(),
+        rib => rib_margin_template(rib, t, f),
     }
+}
+
+/// The MS template of a rib criterion: `t` the thickness expression [mm], `f` the crushing load
+/// expression [kN]; σ = F/(t b), τ = V_r/(t h) as in `sizing::ribs::rib_margin`.
+fn rib_margin_template(crit: Criterion, t: &str, f: &str) -> String {
+    let (h, b, w) = ("{Sizing!depth}", "{Sizing!box_width_normal}", "{Sizing!w_rib}");
+    let (v, p) = ("{Sizing!V_rib}", "{Sizing!p_fuel}");
+    let sigma = format!("({f}*1000/({t}/1000*{b}))");
+    let tau = format!("({v}*1000/({t}/1000*{h}))");
+    let sigma_cr = format!("({{Sizing!K_rib}}*E_rib*({t}/1000/{h})^2)");
+    let tau_cr = format!("({{Sizing!K_s_rib}}*E_rib*({t}/1000/MIN({h},{w}))^2)");
+    let p_stiffener = format!("({f}*{w}/{b})");
+    match crit {
+        Criterion::RibBuckling => format!("IF({f}>0,{sigma_cr}/{sigma}-1,\"\")"),
+        Criterion::RibCrushingStrength => format!("IF({f}>0,Fcy_rib/{sigma}-1,\"\")"),
+        Criterion::RibShearStrength => format!("IF({v}>0,Fsu_rib/{tau}-1,\"\")"),
+        Criterion::RibShearBuckling => format!("IF({v}>0,{tau_cr}/{tau}-1,\"\")"),
+        Criterion::RibCombinedBuckling => {
+            let (rc, rs) = (format!("{sigma}/{sigma_cr}"), format!("{tau}/{tau_cr}"));
+            format!("IF(OR({f}>0,{v}>0),2/({rc}+SQRT(({rc})^2+4*({rs})^2))-1,\"\")")
+        }
+        Criterion::RibFuelPressure => {
+            format!("IF({p}>0,Ftu_rib/({{Sizing!beta_rib}}*{p}*1000*(MIN({h},{w})/({t}/1000))^2)-1,\"\")")
+        }
+        Criterion::RibStiffenerColumn => format!("IF({f}>0,{{Sizing!P_cr_stiffener}}/{p_stiffener}-1,\"\")"),
+        Criterion::RibStiffenerStrength => format!("IF({f}>0,{{Sizing!P_y_stiffener}}/{p_stiffener}-1,\"\")"),
+        _ => "\"\"".into(),
+    }
+}
+
+/// The case of a rib criterion named in the cell `crit` (`prefix` "Sizing!" from Margins): the
+/// bay-shear case for the shear criteria (the |M| case where no shear acts), the fuel case for
+/// the fuel head, the |M| case for the others, empty for the minimum gauge.
+fn rib_case_template(crit: &str, prefix: &str) -> String {
+    let shear = format!(
+        "OR({crit}=\"rib shear strength\",{crit}=\"rib shear buckling\",{crit}=\"rib crushing + shear buckling\")"
+    );
+    let (m, v, p) =
+        (format!("{{{prefix}M_abs_case}}"), format!("{{{prefix}V_rib_case}}"), format!("{{{prefix}p_fuel_case}}"));
+    format!(
+        "IF({crit}=\"minimum gauge\",\"\",IF({shear},IF({v}=\"\",{m},{v}),IF({crit}=\"rib fuel pressure\",{p},{m})))"
+    )
 }
 
 fn margin_note(name: &str, crit: Criterion, what: &str) -> String {
@@ -696,6 +926,12 @@ fn margin_note(name: &str, crit: Criterion, what: &str) -> String {
         Criterion::ShearStrength => "Fsu/(q/t) − 1",
         Criterion::RibBuckling => "K E (t/h)²/(F/(t b)) − 1",
         Criterion::RibCrushingStrength => "Fcy/(F/(t b)) − 1",
+        Criterion::RibShearStrength => "Fsu/(V_r/(t h)) − 1",
+        Criterion::RibShearBuckling => "K_s E (t/b_short)²/(V_r/(t h)) − 1",
+        Criterion::RibCombinedBuckling => "2/(R_c + √(R_c² + 4 R_s²)) − 1, R_c = σ/σcr, R_s = τ/τcr (Bruhn C5.15)",
+        Criterion::RibFuelPressure => "Ftu/(β p (b_short/t)²) − 1",
+        Criterion::RibStiffenerColumn => "π² E I/h²/(F w/b) − 1",
+        Criterion::RibStiffenerStrength => "Fcy A/(F w/b) − 1",
         Criterion::MinimumGauge => "",
     };
     format!("Margin of safety of the {what} {name} against {}: MS = allowable/applied − 1 = {formula} (Bruhn A1.6); empty where nothing is applied; red < 0, amber < 0.1", crit.name())
@@ -719,7 +955,7 @@ fn margins_table(
         let t = format!("{{Sizing!t_{key}}}");
         let te =
             if key.starts_with("skin") { format!("{{Sizing!{}}}/1000", cover_sides(key).te) } else { String::new() };
-        let set = MarginSet { key, name, prefix: "", ids: cx.ids };
+        let set = MarginSet { key, name, prefix: "", ids: cx.ids, ac };
         set.columns(&mut specs, &mut ms_cols, [&t, &te, "{Sizing!F_crush}"], move |s| Some(comp[s].checks.as_slice()));
         specs.push(at_min_column(key, name, comp));
 
@@ -729,7 +965,7 @@ fn margins_table(
             let f_template = design_thickness_columns(cx, &mut specs, key, name, dcomp);
             let dkey = format!("t_design_{key}");
             let (td, ted) = (format!("{{{dkey}}}"), format!("({{{dkey}}}/1000+{{Sizing!{key}_smeared}})"));
-            let set = MarginSet { key, name, prefix: "design_", ids: cx.ids };
+            let set = MarginSet { key, name, prefix: "design_", ids: cx.ids, ac };
             set.columns(&mut specs, &mut ms_cols, [&td, &ted, f_template], move |s| dcomp[s].as_deref());
         }
     }
@@ -856,6 +1092,8 @@ struct MarginSet<'a> {
     prefix: &'static str,
     /// Case ids.
     ids: &'a [&'a str],
+    /// The aircraft (its criteria).
+    ac: &'a Aircraft,
 }
 
 impl<'a> MarginSet<'a> {
@@ -870,7 +1108,7 @@ impl<'a> MarginSet<'a> {
         let (key, name, prefix) = (self.key, self.name, self.prefix);
         let what = if prefix.is_empty() { "sized" } else { "as-designed" };
         let mut keys: Vec<(String, &str)> = Vec::new();
-        for crit in criteria(key).iter().copied().filter(|c| *c != Criterion::MinimumGauge) {
+        for crit in criteria(key, self.ac).iter().copied().filter(|c| *c != Criterion::MinimumGauge) {
             let k = format!("MS_{prefix}{key}_{}", short(crit));
             let template = margin_template(key, crit, t, te, f);
             specs.push(Spec::formula_rows(
@@ -900,7 +1138,7 @@ fn min_case_template(key: &str, crit_template: String) -> String {
         }
         "web_front" => format!("IF({crit_template}=\"\",\"\",{{Sizing!front_load_case}})"),
         "web_rear" => format!("IF({crit_template}=\"\",\"\",{{Sizing!rear_load_case}})"),
-        _ => format!("IF({crit_template}=\"\",\"\",{{Sizing!M_abs_case}})"),
+        _ => format!("IF({crit_template}=\"\",\"\",{})", rib_case_template(&crit_template, "Sizing!")),
     }
 }
 
@@ -1053,8 +1291,12 @@ fn mass_per_span_columns<'a>(cx: &'a Context) -> Vec<Spec<'a>> {
             |s| m.per_span[s].webs,
         ),
         Spec::formula(
-            Column::new("ribs", "kg/m", F::Fixed(3), "Ribs smeared over the rib pitch ρ_rib t_rib b h/s = ρ_rib t_rib b⊥ h/(s cos Λ): ribs normal to the axis at the pitch s along it"),
-            "rho_rib*{Sizing!t_rib}/1000*{Sizing!box_width}*{Sizing!depth}/rib_pitch",
+            Column::new("ribs", "kg/m", F::Fixed(3), "Ribs smeared over the rib pitch ρ_rib t_rib b h/s = ρ_rib t_rib b⊥ h/(s cos Λ): ribs normal to the axis at the pitch s along it; with rib stiffeners (area A, pitch d) ρ_rib (t_rib + A/d) b h/s (docs/method.md §8.1)"),
+            if ac.stiffening.rib_stiffeners.is_some() {
+                "rho_rib*({Sizing!t_rib}/1000+rib_stiffener_area/rib_stiffener_pitch)*{Sizing!box_width}*{Sizing!depth}/rib_pitch"
+            } else {
+                "rho_rib*{Sizing!t_rib}/1000*{Sizing!box_width}*{Sizing!depth}/rib_pitch"
+            },
             |s| m.per_span[s].ribs,
         ),
         Spec::formula(

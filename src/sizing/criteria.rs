@@ -23,10 +23,22 @@ pub enum Criterion {
     ShearBuckling,
     /// Spar web: τ = q/t ≤ Fsu at ultimate load.
     ShearStrength,
-    /// Rib web under the crushing load: F/(t b) ≤ K E (t/h)².
+    /// Rib web under the crushing load: F/(t b) ≤ σ_cr of its panel.
     RibBuckling,
     /// Rib web under the crushing load: F/(t b) ≤ Fcy.
     RibCrushingStrength,
+    /// Rib web carrying its bay's load to the spars: V_r/(h t) ≤ Fsu.
+    RibShearStrength,
+    /// Rib web panel in shear: V_r/(h t) ≤ τ_cr.
+    RibShearBuckling,
+    /// Rib web under crushing and shear together: R_c + R_s² ≤ 1.
+    RibCombinedBuckling,
+    /// Tank-end rib under the fuel head: β p w²/t² ≤ Ftu.
+    RibFuelPressure,
+    /// Rib stiffener as a pinned column between the covers: P ≤ π² E I/h².
+    RibStiffenerColumn,
+    /// Rib stiffener in compression: P/A ≤ Fcy.
+    RibStiffenerStrength,
     /// Minimum gauge.
     MinimumGauge,
 }
@@ -45,6 +57,12 @@ impl Criterion {
             Criterion::ShearStrength => "shear strength",
             Criterion::RibBuckling => "rib buckling",
             Criterion::RibCrushingStrength => "rib crushing strength",
+            Criterion::RibShearStrength => "rib shear strength",
+            Criterion::RibShearBuckling => "rib shear buckling",
+            Criterion::RibCombinedBuckling => "rib crushing + shear buckling",
+            Criterion::RibFuelPressure => "rib fuel pressure",
+            Criterion::RibStiffenerColumn => "rib stiffener column",
+            Criterion::RibStiffenerStrength => "rib stiffener strength",
             Criterion::MinimumGauge => "minimum gauge",
         }
     }
@@ -61,6 +79,12 @@ impl Criterion {
             Criterion::ShearStrength => "shear_strength",
             Criterion::RibBuckling => "rib_buckling",
             Criterion::RibCrushingStrength => "rib_crushing_strength",
+            Criterion::RibShearStrength => "rib_shear_strength",
+            Criterion::RibShearBuckling => "rib_shear_buckling",
+            Criterion::RibCombinedBuckling => "rib_combined_buckling",
+            Criterion::RibFuelPressure => "rib_fuel_pressure",
+            Criterion::RibStiffenerColumn => "rib_stiffener_column",
+            Criterion::RibStiffenerStrength => "rib_stiffener_strength",
             Criterion::MinimumGauge => "minimum_gauge",
         }
     }

@@ -91,7 +91,8 @@ pub struct MassBreakdown {
 /// ρ t h and ribs ρ t_rib b⊥ h / s (ribs normal to the axis at the pitch s along it), and one
 /// unit of span is 1/cos Λ of axis. So per unit span covers weigh ρ t_e b⊥/cos Λ = ρ t_e b (the
 /// streamwise width), webs ρ t h/cos Λ, ribs ρ t_rib b⊥ h/(s cos Λ); the stringers have their
-/// own density.
+/// own density. Rib vertical stiffeners, b⊥/d of them per rib (smeared, d their pitch), add
+/// ρ_rib A h (b⊥/d)/(s cos Λ) = ρ_rib A h b/(d s).
 pub fn mass_per_span(ac: &Aircraft, sec: &BoxSection, t: &StationThickness) -> MassPerSpan {
     let m = &ac.materials;
     let s = &ac.stiffening;
@@ -104,7 +105,11 @@ pub fn mass_per_span(ac: &Aircraft, sec: &BoxSection, t: &StationThickness) -> M
         lower_skin: m.lower_skin.density_kg_m3 * t.skin_lower_m * b,
         stringers: 2.0 * m.stringer.density_kg_m3 * smeared * b,
         webs: m.spar.density_kg_m3 * (t.web_front_m * sec.h_front_m + t.web_rear_m * sec.h_rear_m) * axis_per_span,
-        ribs: m.rib.density_kg_m3 * t.rib_m * b * sec.depth_m / s.rib_pitch_m,
+        ribs: m.rib.density_kg_m3
+            * (t.rib_m + s.rib_stiffeners.map_or(0.0, |st| st.area_m2 / st.pitch_m))
+            * b
+            * sec.depth_m
+            / s.rib_pitch_m,
     }
 }
 

@@ -7,6 +7,8 @@ pub mod covers;
 pub(crate) mod criteria;
 pub mod gauges;
 pub(crate) mod mass;
+pub mod plates;
+pub mod rib_loads;
 pub mod ribs;
 pub mod stiffness;
 pub mod webs;
@@ -20,10 +22,10 @@ use serde::Serialize;
 
 use crate::loads::envelope::TIE_RELATIVE;
 use crate::loads::{CaseLoads, SpanLoads};
-use crate::model::{Aircraft, BoxSection};
+use crate::model::{Aircraft, BoxSection, LoadCase};
 use covers::{CoverLoads, CoverPanel};
 use mass::StationThickness;
-use ribs::RibPanel;
+use ribs::{RibLoads, RibPanel};
 use webs::WebPanel;
 
 /// The five sized components at every station.
@@ -73,6 +75,8 @@ pub struct DesignLoads {
     pub q_rear: Vec<(f64, usize)>,
     /// Rib crushing load \[N\] and its case (of |M|).
     pub f_crush: Vec<(f64, usize)>,
+    /// Every design load of the ribs.
+    pub rib: Vec<RibLoads>,
 }
 
 /// The sizing of the whole half wing.
@@ -248,7 +252,7 @@ fn gauge_warnings(y_m: f64, results: [(&str, &ComponentResult); 5], warnings: &m
 
 /// Size every component at every station from `loads` (ultimate), and check the as-designed
 /// thicknesses where the Stations sheet gives them.
-pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
+pub fn size(ac: &Aircraft, cases: &[LoadCase], loads: &SpanLoads) -> Sizing {
     let mut sections = ac.sections();
     let env = &loads.envelope;
     let g = &ac.min_gauge;
@@ -266,6 +270,8 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
         sections.iter_mut().enumerate().map(|(s, sec)| size_covers(ac, env, s, sec, &panels)).collect();
     // web shear flows: the largest |q| of each web over all cases (same-case V and T)
     let (q_front, q_rear) = web_design_shear_flows(&sections, &loads.cases);
+    let rib_shear = rib_loads::rib_shear_n(ac, &loads.cases);
+    let fuel_head = rib_loads::tank_end_pressure_pa(ac, &sections, cases);
 
     for (s, ((sec, st), c)) in sections.iter().zip(&ac.stations).zip(station_covers).enumerate() {
         let StationCovers { upper_loads: up, lower_loads: lo, upper, lower } = c;
@@ -275,13 +281,16 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
         // rib crushing from the largest |M| with the sized covers
         let (m_abs, m_case) = env.m.abs_max(s);
         let f = panels.crushing_load_n(ac, sec, m_abs, upper.thickness_m, lower.thickness_m);
-        let rib_panel = RibPanel {
-            depth_m: sec.depth_m,
-            box_width_m: sec.width_m,
-            k_rib: ac.buckling.k_rib,
-            material: &ac.materials.rib,
+        let rib_panel = RibPanel::of(ac, sec);
+        let rib_loads = RibLoads {
+            crushing_n: f,
+            crushing_case: m_case,
+            shear_n: rib_shear[s].0,
+            shear_case: rib_shear[s].1,
+            fuel_pressure_pa: fuel_head[s].0,
+            fuel_case: fuel_head[s].1,
         };
-        let rib = ribs::size_rib(f, m_case, &rib_panel, g.rib_m, &Rounding::ribs(ac));
+        let rib = ribs::size_rib(&rib_loads, &rib_panel, g.rib_m, &Rounding::ribs(ac));
         let named =
             [("upper skin", &upper), ("lower skin", &lower), ("front web", &front), ("rear web", &rear), ("rib", &rib)];
         gauge_warnings(st.y_m, named, &mut warnings);
@@ -296,7 +305,8 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
             // the crushing load of the as-designed covers when given, else of the sized ones
             let (tu, tl) =
                 (d.t_skin_upper_m.unwrap_or(upper.thickness_m), d.t_skin_lower_m.unwrap_or(lower.thickness_m));
-            ribs::check_rib(t, panels.crushing_load_n(ac, sec, m_abs, tu, tl), m_case, &rib_panel, g.rib_m)
+            let crushing_n = panels.crushing_load_n(ac, sec, m_abs, tu, tl);
+            ribs::check_rib(t, &RibLoads { crushing_n, ..rib_loads }, &rib_panel, g.rib_m)
         }));
 
         design_loads.upper.push(up);
@@ -304,6 +314,7 @@ pub fn size(ac: &Aircraft, loads: &SpanLoads) -> Sizing {
         design_loads.q_front.push(q_front[s]);
         design_loads.q_rear.push(q_rear[s]);
         design_loads.f_crush.push((f, m_case));
+        design_loads.rib.push(rib_loads);
         sized.skin_upper.push(upper);
         sized.skin_lower.push(lower);
         sized.web_front.push(front);

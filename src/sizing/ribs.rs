@@ -1,10 +1,13 @@
-//! Ribs: the crushing load from the curvature of the bent covers (Niu, *Airframe Structural
-//! Design* §5; docs/far25-and-sizing.md §4.6) and the rib web for buckling and compressive strength.
+//! Ribs (docs/method.md §7.5): the rib web between the covers under the crushing load of the
+//! bent covers (Niu, *Airframe Structural Design* §5; docs/far25-and-sizing.md §4.6), the shear
+//! of carrying its bay's air and inertia loads to the spars, the fuel head on a tank-end rib
+//! (14 CFR 25.963(a)), and optional vertical stiffeners.
 
-use crate::model::Material;
+use crate::model::{Material, RibStiffeners};
 use crate::sizing::component::ComponentResult;
 use crate::sizing::criteria::{margin_of_safety, Check, Criterion};
 use crate::sizing::gauges::Rounding;
+use crate::sizing::plates;
 
 /// Second moment of the two covers about the box mid-plane, I = 2 b t_e (h/2)² \[m⁴\]
 /// (thin covers, own-thickness terms neglected; docs/method.md §7.5).
@@ -31,28 +34,87 @@ pub fn crushing_load_n(
     m_nm * m_nm * rib_pitch_m * depth_m * t_e_m * box_width_m / (2.0 * e_cover_pa * i * i)
 }
 
-/// The rib panel: a web of depth h and length b loaded by F along its cover edges.
+/// The rib panel: a web of depth h between the covers and length b between the spars.
 #[derive(Debug, Clone, Copy)]
 pub struct RibPanel<'a> {
     /// Box depth h \[m\].
     pub depth_m: f64,
     /// Box width b \[m\].
     pub box_width_m: f64,
-    /// Buckling coefficient K (E-form).
-    pub k_rib: f64,
+    /// A user's crushing-buckling coefficient K in σ_cr = K E (t/h)² (None: the plate's own,
+    /// [`crushing_buckling_stress_pa`]).
+    pub k_rib: Option<f64>,
+    /// Vertical stiffeners, if any.
+    pub stiffeners: Option<RibStiffeners>,
     /// Rib material.
     pub material: &'a Material,
 }
 
-/// Rib buckling stress σ_cr = K E (t/h)² \[Pa\].
-pub fn rib_buckling_stress_pa(t_m: f64, panel: &RibPanel) -> f64 {
-    let r = t_m / panel.depth_m;
-    panel.k_rib * panel.material.e_pa * r * r
+impl<'a> RibPanel<'a> {
+    /// The rib of `ac` at a box section: its depth, normal width, coefficient, stiffeners and
+    /// material.
+    pub fn of(ac: &'a crate::model::Aircraft, sec: &crate::model::BoxSection) -> RibPanel<'a> {
+        RibPanel {
+            depth_m: sec.depth_m,
+            box_width_m: sec.width_m,
+            k_rib: ac.buckling.k_rib,
+            stiffeners: ac.stiffening.rib_stiffeners,
+            material: &ac.materials.rib,
+        }
+    }
+    /// Width w of one web panel across the crushing load: the stiffener pitch, else the box
+    /// width \[m\].
+    pub fn panel_width_m(&self) -> f64 {
+        self.stiffeners.map_or(self.box_width_m, |s| s.pitch_m.min(self.box_width_m))
+    }
+    /// The constant C of σ_cr = C t² in crushing: K E/h² with a user's K, else
+    /// k π² E/(12(1 − ν²))/w² with k of a simply supported panel h long in the load direction and
+    /// w wide ([`plates::compression_coefficient`]): for a wide unstiffened rib (h < b)
+    /// K = 0.904 (1 + (h/b)²)² in the E (t/h)² form, the wide column of pinned cover edges.
+    pub fn crushing_constant_pa_per_m2(&self) -> f64 {
+        let (h, e) = (self.depth_m, self.material.e_pa);
+        match self.k_rib {
+            Some(k) => k * e / (h * h),
+            None => {
+                let w = self.panel_width_m();
+                plates::compression_coefficient(h, w) * plates::e_form_factor(self.material.nu) * e / (w * w)
+            }
+        }
+    }
+    /// The constant C of τ_cr = C t² of one web panel h × w in shear:
+    /// k_s π² E/(12(1 − ν²))/w_short² ([`plates::shear_coefficient`]).
+    pub fn shear_constant_pa_per_m2(&self) -> f64 {
+        let (h, w) = (self.depth_m, self.panel_width_m());
+        let short = h.min(w);
+        plates::shear_coefficient(h, w) * plates::e_form_factor(self.material.nu) * self.material.e_pa / (short * short)
+    }
 }
 
-/// Rib needed against buckling, F/(t b) ≤ K E (t/h)²: t = (F h²/(K E b))^(1/3) \[m\].
+/// The design loads of one rib (ultimate) and their cases.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct RibLoads {
+    /// Crushing load F \[N\] (from the largest |M|).
+    pub crushing_n: f64,
+    /// Its case.
+    pub crushing_case: usize,
+    /// Shear at each spar from the bay's net load, V_r = P_bay/2 \[N\].
+    pub shear_n: f64,
+    /// Its case.
+    pub shear_case: usize,
+    /// Fuel head pressure on a tank-end rib \[Pa\] (0: not a tank end).
+    pub fuel_pressure_pa: f64,
+    /// Its case.
+    pub fuel_case: usize,
+}
+
+/// Crushing buckling stress σ_cr = C t² \[Pa\] ([`RibPanel::crushing_constant_pa_per_m2`]).
+pub fn crushing_buckling_stress_pa(t_m: f64, panel: &RibPanel) -> f64 {
+    panel.crushing_constant_pa_per_m2() * t_m * t_m
+}
+
+/// Rib needed against crushing buckling, F/(t b) ≤ C t²: t = (F/(b C))^(1/3) \[m\].
 pub fn rib_for_buckling_m(f_n: f64, panel: &RibPanel) -> f64 {
-    (f_n * panel.depth_m * panel.depth_m / (panel.k_rib * panel.material.e_pa * panel.box_width_m)).cbrt()
+    (f_n / (panel.box_width_m * panel.crushing_constant_pa_per_m2())).cbrt()
 }
 
 /// Rib needed for compressive strength, F/(t b) ≤ Fcy: t = F/(b Fcy) \[m\].
@@ -60,38 +122,93 @@ pub fn rib_for_strength_m(f_n: f64, panel: &RibPanel) -> f64 {
     f_n / (panel.box_width_m * panel.material.fcy_pa)
 }
 
-/// Margin of a rib of thickness `t_m` under the crushing load `f_n`.
-pub fn rib_margin(criterion: Criterion, t_m: f64, f_n: f64, panel: &RibPanel) -> Option<f64> {
-    let sigma = f_n / (t_m * panel.box_width_m);
+/// Rib needed for shear strength, V_r/(h t) ≤ Fsu: t = V_r/(h Fsu) \[m\].
+pub fn rib_for_shear_strength_m(v_n: f64, panel: &RibPanel) -> f64 {
+    v_n / (panel.depth_m * panel.material.fsu_pa)
+}
+
+/// Rib needed against shear buckling, V_r/(h t) ≤ C_s t²: t = (V_r/(h C_s))^(1/3) \[m\].
+pub fn rib_for_shear_buckling_m(v_n: f64, panel: &RibPanel) -> f64 {
+    (v_n / (panel.depth_m * panel.shear_constant_pa_per_m2())).cbrt()
+}
+
+/// Rib needed against a fuel head `p_pa` on one web panel h × w (simply supported):
+/// β p w_s²/t² ≤ Ftu at ultimate, t = w_s √(β p/Ftu) \[m\] (Roark Table 11.4 case 1a).
+pub fn rib_for_fuel_pressure_m(p_pa: f64, panel: &RibPanel) -> f64 {
+    let (h, w) = (panel.depth_m, panel.panel_width_m());
+    h.min(w) * (plates::pressure_stress_coefficient(h, w) * p_pa / panel.material.ftu_pa).sqrt()
+}
+
+/// Axial load on one stiffener: the crushing load of its pitch, P = F d/b \[N\].
+fn stiffener_load_n(f_n: f64, panel: &RibPanel, s: &RibStiffeners) -> f64 {
+    f_n * s.pitch_m.min(panel.box_width_m) / panel.box_width_m
+}
+
+/// Margin of a rib of thickness `t_m` against `criterion` under `loads`.
+pub fn rib_margin(criterion: Criterion, t_m: f64, loads: &RibLoads, panel: &RibPanel) -> Option<f64> {
+    let sigma = loads.crushing_n / (t_m * panel.box_width_m);
+    let tau = loads.shear_n / (t_m * panel.depth_m);
+    let e = panel.material.e_pa;
     match criterion {
-        Criterion::RibBuckling => margin_of_safety(rib_buckling_stress_pa(t_m, panel), sigma),
+        Criterion::RibBuckling => margin_of_safety(crushing_buckling_stress_pa(t_m, panel), sigma),
         Criterion::RibCrushingStrength => margin_of_safety(panel.material.fcy_pa, sigma),
+        Criterion::RibShearStrength => margin_of_safety(panel.material.fsu_pa, tau),
+        Criterion::RibShearBuckling => margin_of_safety(panel.shear_constant_pa_per_m2() * t_m * t_m, tau),
+        Criterion::RibCombinedBuckling => plates::interaction_margin(
+            sigma / crushing_buckling_stress_pa(t_m, panel),
+            tau / (panel.shear_constant_pa_per_m2() * t_m * t_m),
+        ),
+        Criterion::RibFuelPressure => {
+            let (h, w) = (panel.depth_m, panel.panel_width_m());
+            let s = plates::pressure_stress_coefficient(h, w) * loads.fuel_pressure_pa * (h.min(w) / t_m).powi(2);
+            margin_of_safety(panel.material.ftu_pa, s)
+        }
+        Criterion::RibStiffenerColumn => panel.stiffeners.and_then(|s| {
+            let p_cr = std::f64::consts::PI.powi(2) * e * s.inertia_m4 / (panel.depth_m * panel.depth_m);
+            margin_of_safety(p_cr, stiffener_load_n(loads.crushing_n, panel, &s))
+        }),
+        Criterion::RibStiffenerStrength => panel.stiffeners.and_then(|s| {
+            margin_of_safety(panel.material.fcy_pa * s.area_m2, stiffener_load_n(loads.crushing_n, panel, &s))
+        }),
         _ => None,
     }
 }
 
-/// The requirements of a rib under `f_n` from case `case`.
-pub fn rib_requirements(f_n: f64, case: usize, panel: &RibPanel, min_gauge_m: f64) -> Vec<Check> {
-    let check = |criterion, required_m, case| Check { criterion, required_m, case, margin: None };
-    vec![
-        check(Criterion::RibBuckling, rib_for_buckling_m(f_n, panel), Some(case)),
-        check(Criterion::RibCrushingStrength, rib_for_strength_m(f_n, panel), Some(case)),
-        check(Criterion::MinimumGauge, min_gauge_m, None),
-    ]
+/// The requirements of a rib under `loads`. The stiffener checks ask nothing of the web (their
+/// required thickness is 0): they are the stiffener's own margins.
+pub fn rib_requirements(loads: &RibLoads, panel: &RibPanel, min_gauge_m: f64) -> Vec<Check> {
+    let check = |criterion, required_m, case| Check { criterion, required_m, case: Some(case), margin: None };
+    let (f, v) = (loads.crushing_n, loads.shear_n);
+    let (t_c, t_s) = (rib_for_buckling_m(f, panel), rib_for_shear_buckling_m(v, panel));
+    let shear_case = if v > 0.0 { loads.shear_case } else { loads.crushing_case };
+    let mut checks = vec![
+        check(Criterion::RibBuckling, t_c, loads.crushing_case),
+        check(Criterion::RibCrushingStrength, rib_for_strength_m(f, panel), loads.crushing_case),
+        check(Criterion::RibShearStrength, rib_for_shear_strength_m(v, panel), shear_case),
+        check(Criterion::RibShearBuckling, t_s, shear_case),
+        check(Criterion::RibCombinedBuckling, plates::interaction_thickness_m(t_c, t_s), shear_case),
+        check(Criterion::RibFuelPressure, rib_for_fuel_pressure_m(loads.fuel_pressure_pa, panel), loads.fuel_case),
+    ];
+    if panel.stiffeners.is_some() {
+        checks.push(check(Criterion::RibStiffenerColumn, 0.0, loads.crushing_case));
+        checks.push(check(Criterion::RibStiffenerStrength, 0.0, loads.crushing_case));
+    }
+    checks.push(Check { criterion: Criterion::MinimumGauge, required_m: min_gauge_m, case: None, margin: None });
+    checks
 }
 
 /// Size a rib.
-pub fn size_rib(f_n: f64, case: usize, panel: &RibPanel, min_gauge_m: f64, rounding: &Rounding) -> ComponentResult {
-    ComponentResult::from_requirements(rib_requirements(f_n, case, panel, min_gauge_m), rounding, |c, t| {
-        rib_margin(c, t, f_n, panel)
+pub fn size_rib(loads: &RibLoads, panel: &RibPanel, min_gauge_m: f64, rounding: &Rounding) -> ComponentResult {
+    ComponentResult::from_requirements(rib_requirements(loads, panel, min_gauge_m), rounding, |c, t| {
+        rib_margin(c, t, loads, panel)
     })
 }
 
 /// Check a given rib thickness.
-pub fn check_rib(t_m: f64, f_n: f64, case: usize, panel: &RibPanel, min_gauge_m: f64) -> Vec<Check> {
-    let mut checks = rib_requirements(f_n, case, panel, min_gauge_m);
+pub fn check_rib(t_m: f64, loads: &RibLoads, panel: &RibPanel, min_gauge_m: f64) -> Vec<Check> {
+    let mut checks = rib_requirements(loads, panel, min_gauge_m);
     for c in checks.iter_mut() {
-        c.margin = rib_margin(c.criterion, t_m, f_n, panel);
+        c.margin = rib_margin(c.criterion, t_m, loads, panel);
     }
     checks
 }
@@ -109,10 +226,22 @@ mod tests {
         let f = crushing_load_n(2.0e6, 0.6, 0.5, 0.010, 2.0, 72e9);
         assert!((f - 26_666.666_666_666_7).abs() < 1e-6, "{f}");
         let mat = Material::with_defaults("x", 72e9, 0.33, 2800.0, 300e6, 400e6, "test");
-        let panel = RibPanel { depth_m: 0.5, box_width_m: 2.0, k_rib: 3.62, material: &mat };
+        let panel = RibPanel { depth_m: 0.5, box_width_m: 2.0, k_rib: Some(3.62), stiffeners: None, material: &mat };
         let t = rib_for_buckling_m(f, &panel);
         assert!((t * 1e3 - 2.34).abs() < 0.005, "{}", t * 1e3);
         // σ = F/(t b) = 5.70 MPa per the reference
         assert!((f / (t * 2.0) / 1e6 - 5.70).abs() < 0.01);
+    }
+
+    /// The rib's own plate: h = 0.5 m between pinned cover edges, b = 2.0 m between the spars:
+    /// k = (b/h + h/b)² = 18.0625 in (t/b)², i.e. K = 0.904 (1 + 1/16)² = 1.0204 in E (t/h)²
+    /// (ν = 0.3), not the 3.62 of a long clamped plate.
+    #[test]
+    fn the_rib_buckles_as_a_wide_column() {
+        let mat = Material::with_defaults("x", 72e9, 0.3, 2800.0, 300e6, 400e6, "test");
+        let panel = RibPanel { depth_m: 0.5, box_width_m: 2.0, k_rib: None, stiffeners: None, material: &mat };
+        let k_h = panel.crushing_constant_pa_per_m2() * 0.25 / 72e9;
+        let want = plates::e_form_factor(0.3) * (1.0f64 + 0.0625).powi(2);
+        assert!((k_h - want).abs() < 1e-12 && (k_h - 1.0204).abs() < 1e-4, "{k_h}");
     }
 }

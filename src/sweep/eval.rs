@@ -478,7 +478,7 @@ impl Evaluator {
         for st in ac.stations.iter_mut() {
             st.design = DesignThickness::default();
         }
-        let sizing = sizing::size(&ac, &e.loads);
+        let sizing = sizing::size(&ac, &e.cases, &e.loads);
         // as method standard: no non-finite number in a result. The shared loads passed this
         // check when the entry was made (method standard ran on them), so only the variant's
         // sizing is checked here: the same findings, without the per-case loop

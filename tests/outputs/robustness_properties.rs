@@ -42,8 +42,13 @@ fn run(ac: &Aircraft) -> (SpanLoads, sizing::Sizing) {
     validate(ac, &Default::default()).unwrap();
     let cases = explicit_cases(ac);
     let l = loads::compute(ac, &cases);
-    let s = sizing::size(ac, &l);
+    let s = sizing::size(ac, &cases, &l);
     (l, s)
+}
+
+/// Size `ac` under the loads `l` (the fuel head on tank-end ribs from its explicit cases).
+fn size_under(ac: &Aircraft, l: &SpanLoads) -> sizing::Sizing {
+    sizing::size(ac, &explicit_cases(ac), l)
 }
 
 /// The same loads times `factor` (cases and envelope).
@@ -83,7 +88,7 @@ proptest! {
     ) {
         let ac = wing(n, taper, mass, engine, area);
         let (l, s) = run(&ac);
-        let bigger = sizing::size(&ac, &scaled(&l, factor));
+        let bigger = size_under(&ac, &scaled(&l, factor));
         for ((name, i, t), (_, _, t2)) in thicknesses(&s).into_iter().zip(thicknesses(&bigger)) {
             prop_assert!(t2 >= t * (1.0 - 1e-12), "{name} at station {i}: {t} m under the load, {t2} m under {factor} × the load");
         }
@@ -124,7 +129,7 @@ proptest! {
     ) {
         let ac = wing(n, taper, mass, 100.0, 0.0);
         let (l, s) = run(&ac);
-        let big = sizing::size(&ac, &scaled(&l, lambda));
+        let big = size_under(&ac, &scaled(&l, lambda));
         let comps = [("skin_upper", &s.sized.skin_upper, &big.sized.skin_upper), ("skin_lower", &s.sized.skin_lower, &big.sized.skin_lower),
                      ("web_front", &s.sized.web_front, &big.sized.web_front), ("web_rear", &s.sized.web_rear, &big.sized.web_rear)];
         for (name, small, large) in comps {

@@ -98,14 +98,23 @@ fn headers_have_notes_sizing_is_live_and_names_exist() {
             let cells = read_cells(&xlsx);
             // with an airfoil (Baruna's MS(1)-0317) the cover lever arm `depth` is a converged
             // value (docs/method.md §6.3): as a formula it would be circular
-            let depth_col = cells
+            // the rib bay shear V_rib (the largest over the cases of a difference of each case's
+            // interpolated shear, Loads sheet) and the tank-end fuel head p_fuel (per case n at
+            // the tank ends) are values with their formula in the note (docs/method.md §7.5)
+            let value_cols: Vec<u32> = ["depth [m]", "V_rib [kN]", "p_fuel [kPa]"]
                 .iter()
-                .find(|c| c.sheet == "Sizing" && matches!(&c.value, calamine::Data::String(s) if s == "depth [m]"))
-                .map(|c| c.col);
+                .filter_map(|h| {
+                    cells
+                        .iter()
+                        .find(|c| c.sheet == "Sizing" && matches!(&c.value, calamine::Data::String(s) if s == h))
+                        .map(|c| c.col)
+                })
+                .collect();
+            assert_eq!(value_cols.len(), 3, "Sizing has depth, V_rib and p_fuel");
             for sheet in ["Sizing", "Margins", "Mass"] {
                 let bad: Vec<String> = cells
                     .iter()
-                    .filter(|c| !(c.sheet == "Sizing" && Some(c.col) == depth_col))
+                    .filter(|c| !(c.sheet == "Sizing" && value_cols.contains(&c.col)))
                     .filter(|c| c.sheet == sheet && c.formula.is_empty() && matches!(c.value, calamine::Data::Float(_)))
                     .filter(|c| !(sheet == "Mass" && c.col == 1 && c.value.to_string().is_empty()))
                     .map(|c| cell_ref(&c.sheet, c.row, c.col))
@@ -148,7 +157,10 @@ fn headers_have_notes_sizing_is_live_and_names_exist() {
                 "stringer_area",
                 "rib_pitch",
                 "k_web",
-                "k_rib",
+                "nu_rib",
+                "Fsu_rib",
+                "Ftu_rib",
+                "fuel_density",
                 "E_spar",
                 "Fsu_spar",
                 "E_rib",
@@ -192,10 +204,14 @@ fn male_uav_workbook_recalculates_in_ironcalc() {
 
 /// The branches Baruna does not take: no standard gauges, no web stiffeners, heavy stringers
 /// (the trigonometric root of the skin-buckling cubic), plain skin (a = 0), explicit cases
-/// only (no V-n sheet), no Legacy sheets (no Method sheet), no as-designed thicknesses.
+/// only (no V-n sheet), no Legacy sheets (no Method sheet), no as-designed thicknesses; rib
+/// stiffeners (heavy-stringers) and a given rib coefficient k_rib (plain-skin).
 #[test]
 fn variants_recalculate_in_ironcalc() {
-    for (tag, stringer_area_mm2) in [("heavy-stringers", "600"), ("plain-skin", "0")] {
+    let stiffened = "rib_stiffener_pitch,300,mm,variant\nrib_stiffener_area,150,mm2,variant\nrib_stiffener_inertia,40000,mm4,variant";
+    for (tag, stringer_area_mm2, extra) in
+        [("heavy-stringers", "600", stiffened), ("plain-skin", "0", "k_rib,1.2,-,variant")]
+    {
         let dir = tempfile::tempdir().unwrap();
         let folder = dir.path().join("variant");
         std::fs::create_dir_all(&folder).unwrap();
@@ -220,6 +236,7 @@ fn variants_recalculate_in_ironcalc() {
                             l.to_string()
                         }
                     })
+                    .chain(extra.lines().map(String::from))
                     .collect::<Vec<_>>()
                     .join("\n"),
                 "Stations.csv" => {
@@ -244,6 +261,13 @@ fn variants_recalculate_in_ironcalc() {
         let sheets: Vec<String> = calamine::Reader::sheet_names(&calamine::open_workbook_auto(&xlsx).unwrap()).to_vec();
         assert!(!sheets.iter().any(|s| s == "V-n" || s == "Method"), "{sheets:?}");
         assert_recalculates(&xlsx, &format!("IronCalc, variant {tag}"));
+        let has = |h: &str| {
+            read_cells(&xlsx)
+                .iter()
+                .any(|c| c.sheet == "Sizing" && matches!(&c.value, calamine::Data::String(s) if s == h))
+        };
+        assert_eq!(has("P_cr_stiffener [kN]"), tag == "heavy-stringers", "{tag}: rib stiffener columns");
+        assert!(has("rib_stiffener_column [mm]") == (tag == "heavy-stringers"));
         if tag == "heavy-stringers" {
             // some stations take the trigonometric branch of the cubic: 0 < C < 4a³/27
             let a: f64 = 600e-6 / 0.1524;

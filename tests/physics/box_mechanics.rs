@@ -245,3 +245,37 @@ fn thick_covers_and_webs_are_machined_plate_thin_ones_sheet() {
     sz.rib.iter().for_each(|c| check(c, false, &mut counts));
     assert!(counts[0] >= 2 && counts[1] >= 10, "plate and sheet both present: {counts:?}");
 }
+
+/// The swept Baruna variant (aircraft/baruna-swept, scripts/swept_baruna.py: the leading edge
+/// swept 25° outboard of a side of body at 2.48 m) reads, finds its kink at the side of body,
+/// and sizes every component with no negative margin; outboard, its box axis is swept, and each
+/// normal section is b⊥ = b cos Λ of its streamwise box (docs/method.md §6.1).
+#[test]
+fn the_swept_baruna_variant_sizes_on_its_normal_sections() {
+    let ac = wingbox::input::read_aircraft(crate::common::root("aircraft/baruna-swept")).expect("read");
+    assert_eq!(ac.side_of_body_m, 2.48);
+    let r = run(&ac);
+    let sections = &r.result.sizing.sections;
+    for (s, st) in ac.stations.iter().enumerate() {
+        let sweep = r.result.loads.sweep_rad[s];
+        if st.y_m > 3.0 {
+            // swept back (the axis's angle follows the leading edge's 25° and the taper)
+            assert!(sweep > 10f64.to_radians() && sweep < 35f64.to_radians(), "y {}: {}", st.y_m, sweep.to_degrees());
+        } else if st.y_m < 2.4 {
+            assert_eq!(sweep, 0.0, "y {}", st.y_m);
+        }
+        let sec = &sections[s];
+        assert!((sec.width_m - sec.chordwise_width_m * sweep.cos()).abs() < 1e-12 * sec.chordwise_width_m);
+    }
+    for (name, comp) in r.result.sizing.sized.iter() {
+        for (s, c) in comp.iter().enumerate() {
+            for check in &c.checks {
+                let web = !matches!(
+                    check.criterion,
+                    wingbox::sizing::Criterion::RibStiffenerColumn | wingbox::sizing::Criterion::RibStiffenerStrength
+                );
+                assert!(!web || check.margin.is_none_or(|m| m >= -1e-9), "{name} at station {s}: {check:?}");
+            }
+        }
+    }
+}

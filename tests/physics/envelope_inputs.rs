@@ -39,6 +39,7 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
         min_gauge: _,
         gauges: _,
         plate: _,
+        fuel_density_kg_m3: _,
         mass_factors: _,
         wing_lift_fraction: _,
         lift_scaling: _,

@@ -20,6 +20,7 @@ mod envelope_inputs;
 mod envelope_properties;
 mod loads_closed_form;
 mod loads_properties;
+mod ribs;
 mod sizing_equations;
 mod stiffness_box;
 mod structure;

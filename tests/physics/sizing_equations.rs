@@ -2,8 +2,9 @@
 
 use proptest::prelude::*;
 use wingbox::model::builtin_material;
+use wingbox::model::RibStiffeners;
 use wingbox::sizing::covers::{self, CoverLoads, CoverPanel};
-use wingbox::sizing::ribs::{self, RibPanel};
+use wingbox::sizing::ribs::{self, RibLoads, RibPanel};
 use wingbox::sizing::webs::{self, WebPanel};
 use wingbox::sizing::{Criterion, Rounding};
 
@@ -138,11 +139,20 @@ proptest! {
     }
 
     #[test]
-    fn ribs_meet_the_governing_equation_and_every_margin(f in 0.0f64..1e7, h in 0.05f64..1.5, b in 0.1f64..4.0) {
+    fn ribs_meet_the_governing_equation_and_every_margin(
+        f in 0.0f64..1e7, v in 0.0f64..1e6, p in prop_oneof![Just(0.0), 0.0f64..1e5], h in 0.05f64..1.5, b in 0.1f64..4.0,
+        k in proptest::option::of(0.5f64..6.0), pitch in proptest::option::of(0.05f64..1.0),
+    ) {
         let mat = al();
-        let panel = RibPanel { depth_m: h, box_width_m: b, k_rib: 3.62, material: &mat };
-        let r = ribs::size_rib(f, 0, &panel, 0.5e-3, &EXACT);
-        check_component(&r)?;
+        let stiffeners = pitch.map(|pitch_m| RibStiffeners { pitch_m, area_m2: 1e-4, inertia_m4: 1e-8 });
+        let panel = RibPanel { depth_m: h, box_width_m: b, k_rib: k, stiffeners, material: &mat };
+        let loads = RibLoads { crushing_n: f, crushing_case: 0, shear_n: v, shear_case: 1, fuel_pressure_pa: p, fuel_case: 2 };
+        let r = ribs::size_rib(&loads, &panel, 0.5e-3, &EXACT);
+        // the stiffener checks are margins of the given stiffener, not of the web it sizes
+        let mut web = r.clone();
+        web.checks.retain(|c| !matches!(c.criterion, Criterion::RibStiffenerColumn | Criterion::RibStiffenerStrength));
+        check_component(&web)?;
+        prop_assert_eq!(r.checks.len(), web.checks.len() + if pitch.is_some() { 2 } else { 0 });
     }
 
     #[test]

@@ -270,7 +270,7 @@ fn non_finite_results_name_the_quantity_case_and_station() {
     let ac = base();
     let (_, cases) = wingbox::analysis::load_cases(&ac).unwrap();
     let mut loads = wingbox::loads::compute(&ac, &cases);
-    let sizing = wingbox::sizing::size(&ac, &loads);
+    let sizing = wingbox::sizing::size(&ac, &cases, &loads);
     assert!(check_finite_results(&ac, &cases, &loads, &sizing, &Origin::default()).is_ok());
     loads.cases[2].m_nm[1] = f64::NAN;
     let e = check_finite_results(&ac, &cases, &loads, &sizing, &Origin::default()).unwrap_err().to_string();
