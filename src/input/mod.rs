@@ -5,6 +5,8 @@ pub mod aero;
 pub mod aircraft;
 pub mod airfoil;
 pub mod degengeom;
+pub mod edit;
+pub mod fingerprint;
 pub mod legacy;
 pub(crate) mod parameters;
 pub(crate) mod schema;

@@ -25,8 +25,9 @@ use crate::analysis::iterate::{self, IterationSettings};
 use crate::analysis::standard;
 use crate::analysis::{self, SizeOptions, SizingRun};
 use crate::envelope::{Envelope, EnvelopeInputs};
+use crate::input::edit::ParameterSheet;
 use crate::input::model_from_sheets;
-use crate::input::table::{normalise_key, split_header, Cell};
+use crate::input::table::Cell;
 use crate::input::SheetSet;
 use crate::loads::SpanLoads;
 use crate::model::catalogue;
@@ -58,89 +59,30 @@ fn apply(key: &str, field: &Field, ac: &mut Aircraft) {
     }
 }
 
-/// The `Aircraft` sheet as cells, with where each varied parameter's value goes.
+/// The `Aircraft` sheet of a sweep's input, with where each varied parameter's value goes.
 #[derive(Debug, Clone)]
-struct ParameterSheet {
-    /// Sheet name as in the input.
-    name: String,
-    grid: Vec<Vec<Cell>>,
-    parameter_col: usize,
-    value_col: usize,
-    unit_col: Option<usize>,
-    /// Row of each varied parameter (None: not in the sheet, a row is added).
-    rows: Vec<Option<usize>>,
-    /// Where added rows go: after the last row of the table.
-    insert_at: usize,
-}
+struct SweepSheet(ParameterSheet);
 
-impl ParameterSheet {
-    fn find(sheets: &SheetSet, spec: &SweepSpec) -> Result<ParameterSheet, SweepError> {
-        let (name, grid) = sheets
-            .raw()
-            .find(|(n, ..)| n.eq_ignore_ascii_case("Aircraft"))
-            .map(|(n, _, _, g)| (n.to_string(), g.to_vec()))
-            .ok_or_else(|| SweepError::Input(format!("{}: missing sheet 'Aircraft'", sheets.display_name)))?;
-        let blank = |r: &Vec<Cell>| r.iter().all(Cell::is_blank);
-        let header = grid
-            .iter()
-            .position(|r| !blank(r))
-            .ok_or_else(|| SweepError::Input("the Aircraft sheet is empty".into()))?;
-        let col = |key: &str| grid[header].iter().position(|c| c.as_text().is_some_and(|t| split_header(&t).0 == key));
-        let (Some(parameter_col), Some(value_col)) = (col("parameter"), col("value")) else {
-            return Err(SweepError::Input("the Aircraft sheet needs 'parameter' and 'value' columns".into()));
-        };
-        let unit_col = col("unit");
-        let mut end = header + 1;
-        while end < grid.len() && !blank(&grid[end]) {
-            end += 1;
-        }
-        let rows = spec
-            .varies
-            .iter()
-            .map(|v| {
-                (header + 1..end).find(|&r| {
-                    grid[r]
-                        .get(parameter_col)
-                        .and_then(Cell::as_text)
-                        .is_some_and(|t| normalise_key(&t).replace(' ', "_") == v.key)
-                })
-            })
-            .collect();
-        Ok(ParameterSheet { name, grid, parameter_col, value_col, unit_col, rows, insert_at: end })
+impl SweepSheet {
+    fn find(sheets: &SheetSet, spec: &SweepSpec) -> Result<SweepSheet, SweepError> {
+        let keys: Vec<&str> = spec.varies.iter().map(|v| v.key).collect();
+        ParameterSheet::find(sheets, &keys).map(SweepSheet).map_err(SweepError::Input)
     }
 
     /// The sheet cells with values `(vary index, value index)` written in (SI, unit cleared).
     fn with_values(&self, spec: &SweepSpec, values: &[(usize, u64)]) -> Vec<Vec<Cell>> {
-        let mut grid = self.grid.clone();
-        let width = self.parameter_col.max(self.value_col).max(self.unit_col.unwrap_or(0)) + 1;
-        let mut added = Vec::new();
-        for &(v, k) in values {
-            let vary = &spec.varies[v];
-            let cell = match vary.value(k) {
-                VaryValue::Number(_) => Cell::Number(vary.si_value(k).unwrap_or(f64::NAN)),
-                VaryValue::Name(n) => Cell::Text(n.to_string()),
-            };
-            let row: &mut Vec<Cell> = match self.rows[v] {
-                Some(r) => &mut grid[r],
-                None => {
-                    let mut r = vec![Cell::Empty; width];
-                    r[self.parameter_col] = Cell::Text(vary.key.to_string());
-                    added.push(r);
-                    added.last_mut().expect("just pushed")
-                }
-            };
-            if row.len() < width {
-                row.resize(width, Cell::Empty);
-            }
-            row[self.value_col] = cell;
-            if let Some(u) = self.unit_col {
-                row[u] = Cell::Empty;
-            }
-        }
-        for (i, r) in added.into_iter().enumerate() {
-            grid.insert(self.insert_at + i, r);
-        }
-        grid
+        let cells: Vec<(usize, Cell)> = values
+            .iter()
+            .map(|&(v, k)| {
+                let vary = &spec.varies[v];
+                let cell = match vary.value(k) {
+                    VaryValue::Number(_) => Cell::Number(vary.si_value(k).unwrap_or(f64::NAN)),
+                    VaryValue::Name(n) => Cell::Text(n.to_string()),
+                };
+                (v, cell)
+            })
+            .collect();
+        self.0.with_cells(&cells)
     }
 }
 
@@ -265,7 +207,7 @@ pub struct Evaluator {
     sheets: SheetSet,
     stem: String,
     base_dir: PathBuf,
-    sheet: ParameterSheet,
+    sheet: SweepSheet,
     /// The model of the input as read.
     pub base: Aircraft,
     /// Class of each varied parameter.
@@ -301,7 +243,7 @@ impl Evaluator {
                     .into(),
             ));
         }
-        let sheet = ParameterSheet::find(&sheets, &spec)?;
+        let sheet = SweepSheet::find(&sheets, &spec)?;
         let classes: Vec<Class> = spec.varies.iter().map(|v| class_of(v.key)).collect();
         let mut ev = Evaluator {
             spec,
@@ -347,7 +289,7 @@ impl Evaluator {
     /// by the reader.
     pub fn build(&self, values: &[(usize, u64)]) -> Result<Aircraft, String> {
         let mut sheets = self.sheets.clone();
-        sheets.replace_grid(&self.sheet.name, self.sheet.with_values(&self.spec, values));
+        sheets.replace_grid(self.sheet.0.name(), self.sheet.with_values(&self.spec, values));
         model_from_sheets(&sheets, &self.stem, &self.base_dir).map_err(|e| e.to_string())
     }
 

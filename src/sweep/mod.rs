@@ -24,7 +24,7 @@ pub(crate) mod run;
 pub mod spec;
 
 pub use eval::{Evaluator, Outcome, Row};
-pub use run::{run, RowSink, RunSummary, Shard};
+pub use run::{run, run_range, RowSink, RunSummary, Shard};
 pub use spec::{SweepSpec, Vary};
 
 /// What can stop a sweep before or while it runs (a variant's own problems are rows).

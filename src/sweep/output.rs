@@ -59,17 +59,8 @@ pub fn result_columns(iterating: bool) -> Vec<(&'static str, &'static str)> {
     c
 }
 
-/// FNV-1a, 64 bit: a fingerprint of the input bytes in the definition line.
-pub fn fnv1a64(bytes: &[u8], mut hash: u64) -> u64 {
-    for &b in bytes {
-        hash ^= b as u64;
-        hash = hash.wrapping_mul(0x0100_0000_01b3);
-    }
-    hash
-}
-
-/// FNV-1a offset basis.
-pub const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+/// FNV-1a, 64 bit: the fingerprint of the input bytes in the definition line.
+pub use crate::input::fingerprint::{fnv1a64, FNV_OFFSET};
 
 /// The definition line of a sweep of `spec` over the input named `input` with fingerprint
 /// `fingerprint` (and the iteration settings, when it iterates).

@@ -116,7 +116,31 @@ pub fn run(
     sink: &mut (dyn RowSink + Send),
     progress: &mut (dyn FnMut(u64) + Send),
 ) -> Result<RunSummary, SweepError> {
-    let n = shard.len(eval.spec.total);
+    run_variants(eval, shard.len(eval.spec.total), &|j| shard.variant(j), sink, progress)
+}
+
+/// Size the variants `range` of the factorial (cut at its end), as [`run`] sizes a shard: in
+/// chunks on the current rayon pool, each row to `sink` in variant order. The Python binding's
+/// sweep hands contiguous ranges to its workers this way; the rows are those of a whole sweep.
+pub fn run_range(
+    eval: &Evaluator,
+    range: std::ops::Range<u64>,
+    sink: &mut (dyn RowSink + Send),
+    progress: &mut (dyn FnMut(u64) + Send),
+) -> Result<RunSummary, SweepError> {
+    let total = eval.spec.total;
+    let (start, end) = (range.start.min(total), range.end.min(total));
+    run_variants(eval, end.saturating_sub(start), &|j| start + j, sink, progress)
+}
+
+/// The `n` variants `variant(0)`, `variant(1)`, … (in increasing order) in chunks.
+fn run_variants(
+    eval: &Evaluator,
+    n: u64,
+    variant: &(dyn Fn(u64) -> u64 + Sync),
+    sink: &mut (dyn RowSink + Send),
+    progress: &mut (dyn FnMut(u64) + Send),
+) -> Result<RunSummary, SweepError> {
     let mut summary = RunSummary::default();
     let entry_bytes = estimate_entry_bytes(eval);
     let max_shared = (SHARED_LOADS_BYTES / entry_bytes.max(1)).clamp(1, CHUNK);
@@ -135,7 +159,7 @@ pub fn run(
     let mut start = 0u64;
     while start < n {
         let end = (start + CHUNK as u64).min(n);
-        let variants: Vec<u64> = (start..end).map(|j| shard.variant(j)).collect();
+        let variants: Vec<u64> = (start..end).map(variant).collect();
         let previous = pending.take();
         let (rows, written) = rayon::join(|| chunk_rows(eval, &variants, max_shared, &mut shared), || write(previous));
         written?;

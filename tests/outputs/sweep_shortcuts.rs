@@ -101,6 +101,13 @@ fn rows_do_not_depend_on_chunks_or_threads() {
     let one = run_on(1);
     assert_eq!(one, run_on(2));
     assert_eq!(one, run_on(3));
+    // contiguous ranges (the Python sweep's tasks), cut across a chunk and a rebuilt value,
+    // the last one past the end: together, the rows of the whole sweep
+    let mut pieces = Collect(Vec::new());
+    for range in [0..700, 700..1900, 1900..ev.spec.total + 5] {
+        sweep::run_range(&ev, range, &mut pieces, &mut |_| {}).unwrap();
+    }
+    assert_eq!(one, pieces.0);
     for i in [0u64, 1, 801, 1023, 1024, 1603] {
         assert_eq!(one[i as usize], ev.row_without_shortcuts(i), "variant {i}");
     }
