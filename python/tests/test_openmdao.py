@@ -33,12 +33,13 @@ def problem(**options) -> om.Problem:
 
 
 def test_outputs_are_those_of_size():
-    prob = problem(aircraft=UAV, parameters=PARAMETERS)
+    prob = problem(aircraft=UAV, parameters=[*PARAMETERS, "mtow"])
     prob.set_val("rib_pitch", 400.0, units="mm")
     prob.set_val("mass_factor_covers", 1.2)
+    prob.set_val("mtow", 1.6, units="t")
     prob.run_model()
     ac = wingbox.read(UAV)
-    ac.update({"rib_pitch": 0.4, "mass_factor_covers": 1.2})
+    ac.update({"rib_pitch": 0.4, "mass_factor_covers": 1.2, "mtow": 1600.0})
     r = wingbox.size(ac)
     assert prob.get_val("box_mass")[0] == r.mass["wing"]
     assert prob.get_val("factored_box_mass")[0] == r.mass["factored_wing"]

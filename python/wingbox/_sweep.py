@@ -167,7 +167,12 @@ def sweep(
             raise UsageError(f"chunk {chunk}: at least one variant per task")
         payload = plan.payload
         futures = [executor.submit(_run_chunk, payload, a, b, threads or 1) for a, b in _ranges(plan.total, size)]
-        parts = [f.result() for f in futures]
+        try:
+            parts = [f.result() for f in futures]
+        except BaseException:
+            for f in futures:
+                f.cancel()
+            raise
     return SweepResult(_wingbox.SweepTable(plan, parts))
 
 
