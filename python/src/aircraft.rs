@@ -543,15 +543,20 @@ impl Aircraft {
     }
 }
 
-/// A value given as `(value, unit)` or alone.
+/// A value given as `(value, unit)` (a pair whose second item is text) or alone (a tuple of
+/// numbers is a list value).
 pub fn split_unit<'py>(v: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, Option<String>)> {
     if let Ok(t) = v.cast::<PyTuple>() {
-        if t.len() == 2 {
-            if let Ok(unit) = t.get_item(1)?.extract::<String>() {
-                return Ok((t.get_item(0)?, Some(unit)));
+        if t.len() == 2 && t.get_item(1)?.is_instance_of::<PyString>() {
+            let unit: String = t.get_item(1)?.extract()?;
+            let value = t.get_item(0)?;
+            if value.is_instance_of::<PyString>() {
+                return Err(PyValueError::new_err(
+                    "a value with a unit is a pair (number, 'unit'), e.g. (550, 'mm'); a name takes no unit",
+                ));
             }
+            return Ok((value, Some(unit)));
         }
-        return Err(PyValueError::new_err("a value with a unit is a tuple (value, 'unit'), e.g. (550, 'mm')"));
     }
     Ok((v.clone(), None))
 }

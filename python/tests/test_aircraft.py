@@ -139,6 +139,10 @@ def test_list_and_cleared_parameters(tmp_path):
     ac = wingbox.read(BARUNA)
     ac.set("altitudes", [0, 10000], "ft")
     assert ac["altitudes"] == [0.0, 3048.0]  # 1 ft = 0.3048 m exactly
+    ac["altitudes"] = (0, 6000)  # a tuple of numbers is the list, SI
+    assert ac["altitudes"] == [0.0, 6000.0]
+    ac["altitudes"] = ([0, 10000], "ft")
+    assert ac["altitudes"] == [0.0, 3048.0]
     ac["vd"] = None  # cleared: the default 1.25 vc (docs/design.md §4)
     assert ac["vd"] is None
     r = wingbox.size(ac)
