@@ -22,6 +22,17 @@ use crate::model::{
 
 pub use crate::model::limits::MAX_STATIONS;
 
+/// The spar parameters: web design, uprights, caps (docs/method.md §7.4, §7.8).
+fn spar_design(p: &Parameters, at: &Location) -> Result<crate::model::SparDesign, InputError> {
+    Ok(crate::model::SparDesign {
+        web_design: choice(p, at, "web_design", crate::model::WebDesign::parse, crate::model::WebDesign::Auto)?,
+        tension_field_threshold_m: p.value("tension_field_threshold", at)?,
+        web_stiffener_area_m2: p.checked("web_stiffener_area", at)?,
+        cap_width_m: p.value("spar_cap_width", at)?,
+        cap_bending_fraction: p.value("spar_cap_bending_fraction", at)?,
+    })
+}
+
 /// Read the model from `sheets`. `stem` names the aircraft when the sheet gives no name.
 /// Parameters are read in the order of the catalogue groups below, so the first bad cell of a
 /// sheet is the one reported.
@@ -122,6 +133,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         min_gauge,
         gauges: lists.gauges,
         fuel_density_kg_m3: p.value("fuel_density", &at)?,
+        spars: spar_design(&p, &at)?,
         plate: MachinedPlate { threshold_m: p.value("plate_threshold", &at)?, step_m: p.value("machining_step", &at)? },
         mass_factors,
         wing_lift_fraction,

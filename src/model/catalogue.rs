@@ -548,6 +548,47 @@ pub const CATALOGUE: &[Param] = &[
     .inputs("m4", "Second moment of area of one rib stiffener about its axis parallel to the web (its column stiffness between the covers)")
     .named()
     .get(|ac| F::Optional(ac.stiffening.rib_stiffeners.map(|s| s.inertia_m4))),
+    Param::new(
+        "web_design",
+        Text,
+        Named("auto"),
+        "shear-resistant, tension-field or auto: auto takes the lighter of the two at each station (default auto)",
+    )
+    .inputs("", "Spar web design: shear-resistant (no buckling: shear and bending, R_b² + R_s² ≤ 1), tension-field (Kuhn incomplete diagonal tension, NACA TN 2661) or auto, the lighter of the two at each station (docs/method.md §7.4)")
+    .get(|ac| F::Text(ac.spars.web_design.name().into())),
+    Param::new(
+        "tension_field_threshold",
+        Number(D::Length),
+        Value(1.6e-3),
+        "least thickness of a tension-field web (default 1.6 mm)",
+    )
+    .range(Range::Positive)
+    .inputs("m", "Least thickness of a tension-field web, its minimum gauge (1.6 mm = 0.063 in, the skin floor: thinner webs in diagonal tension wrinkle and work their fasteners; a practice value)")
+    .named()
+    .field(Sweep::Sizing, |ac| F::Number(ac.spars.tension_field_threshold_m), |ac, v| set_number(&mut ac.spars.tension_field_threshold_m, v)),
+    Param::new("web_stiffener_area", Number(D::Area), Absent, "area of one spar-web upright at web_stiffener_pitch (default none: uprights not checked)")
+        .range(Range::Positive)
+        .inputs("m2", "Cross-section area of one spar-web upright (vertical stiffener): its diagonal-tension load is checked against Fcy")
+        .named()
+        .field(
+            Sweep::Sizing,
+            |ac| F::Optional(ac.spars.web_stiffener_area_m2),
+            |ac, v| {
+                if let F::Optional(x) = v {
+                    ac.spars.web_stiffener_area_m2 = *x;
+                }
+            },
+        ),
+    Param::new("spar_cap_width", Number(D::Length), Value(0.05), "width of a spar cap flange on each cover (default 50 mm); its thickness is sized")
+        .range(Range::Positive)
+        .inputs("m", "Spar cap flange width w_cap (each spar has a cap on each cover; t_spar_cap is sized, area w_cap t_cap)")
+        .named()
+        .field(Sweep::Sizing, |ac| F::Number(ac.spars.cap_width_m), |ac, v| set_number(&mut ac.spars.cap_width_m, v)),
+    Param::new("spar_cap_bending_fraction", Number(D::Dimensionless), Value(0.0), "share of the bending moment the spar caps carry, the covers the rest (default 0)")
+        .range(Range::Between(0.0, 0.9, "a fraction between 0 and 0.9"))
+        .inputs("-", "Share f of |M| the four spar caps carry (the covers carry (1 − f) M): each cap f |M|/(2 h) (docs/method.md §7.8)")
+        .named()
+        .field(Sweep::Sizing, |ac| F::Number(ac.spars.cap_bending_fraction), |ac, v| set_number(&mut ac.spars.cap_bending_fraction, v)),
     Param::new("fuel_density", Number(D::Density), Value(804.0), "fuel density for the head on tank-end ribs (default 804 kg/m³, Jet A)")
         .range(Range::Positive)
         .inputs("kg/m3", "Fuel density for the fuel head on tank-end ribs (804 kg/m³: Jet A at 15 °C, ASTM D1655 range 775–840)")

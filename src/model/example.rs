@@ -76,6 +76,13 @@ pub fn rectangular_wing(n_stations: usize) -> Aircraft {
         gauges: StandardGauges::default(),
         plate: MachinedPlate::default(),
         fuel_density_kg_m3: 804.0,
+        spars: SparDesign {
+            web_design: WebDesign::Auto,
+            tension_field_threshold_m: 1.6e-3,
+            web_stiffener_area_m2: None,
+            cap_width_m: 0.05,
+            cap_bending_fraction: 0.0,
+        },
         mass_factors: MassFactors::default(),
         wing_lift_fraction: 1.0,
         lift_scaling: LiftScaling::Trim,

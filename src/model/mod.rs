@@ -263,6 +263,57 @@ pub struct Stiffening {
     pub rib_stiffeners: Option<RibStiffeners>,
 }
 
+/// How the spar webs are designed (docs/method.md §7.4): `web_design`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WebDesign {
+    /// The web may not buckle at ultimate load (shear and in-plane bending, R_b² + R_s² ≤ 1).
+    ShearResistant,
+    /// Kuhn's incomplete diagonal tension: the web may buckle, its uprights and caps carry the
+    /// diagonal-tension loads.
+    TensionField,
+    /// Whichever of the two is lighter at each station (a tension-field web at least
+    /// `tension_field_threshold` thick).
+    Auto,
+}
+
+impl WebDesign {
+    /// Parse a `web_design` value.
+    pub fn parse(s: &str) -> Option<WebDesign> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "shear-resistant" | "shear_resistant" => Some(WebDesign::ShearResistant),
+            "tension-field" | "tension_field" | "diagonal-tension" => Some(WebDesign::TensionField),
+            "auto" => Some(WebDesign::Auto),
+            _ => None,
+        }
+    }
+    /// The name used in inputs and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            WebDesign::ShearResistant => "shear-resistant",
+            WebDesign::TensionField => "tension-field",
+            WebDesign::Auto => "auto",
+        }
+    }
+}
+
+/// The spars beyond their web thickness: web design, web uprights and spar caps
+/// (docs/method.md §7.4, §7.8).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SparDesign {
+    /// Shear-resistant, tension-field or auto.
+    pub web_design: WebDesign,
+    /// The least thickness of a tension-field web \[m\].
+    pub tension_field_threshold_m: f64,
+    /// Area of one web upright (vertical stiffener at `web_stiffener_pitch`) \[m²\] (None: the
+    /// uprights are not checked).
+    pub web_stiffener_area_m2: Option<f64>,
+    /// Width of a spar cap flange on each cover \[m\] (its thickness is sized).
+    pub cap_width_m: f64,
+    /// Share of the bending moment the spar caps carry (the covers the rest) [-].
+    pub cap_bending_fraction: f64,
+}
+
 /// Vertical rib stiffeners (from cover to cover), equally spaced along the chord.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct RibStiffeners {
@@ -433,6 +484,8 @@ pub struct Aircraft {
     pub plate: MachinedPlate,
     /// Fuel density for the fuel head on tank-end ribs \[kg/m³\].
     pub fuel_density_kg_m3: f64,
+    /// Web design, uprights and spar caps.
+    pub spars: SparDesign,
     /// Non-optimum and secondary mass factors on the sized box.
     pub mass_factors: MassFactors,
     /// Share of n·W carried by the two wing panels.

@@ -459,6 +459,12 @@ pub struct SizingDoc {
     F_crush: Vec<Num>,
     V_rib: Vec<Num>,
     p_fuel: Vec<Num>,
+    web_design_front: Vec<&'static str>,
+    web_design_rear: Vec<&'static str>,
+    t_spar_cap_front: Vec<Num>,
+    t_spar_cap_rear: Vec<Num>,
+    A_spar_cap_front: Vec<Num>,
+    A_spar_cap_rear: Vec<Num>,
     governing: PerComponent<GoverningDoc>,
     margins: PerComponent<MarginsDoc>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -500,6 +506,12 @@ impl SizingDoc {
             F_crush: nums(dl.f_crush.iter().map(|f| f.0)),
             V_rib: nums(dl.rib.iter().map(|r| r.shear_n)),
             p_fuel: nums(dl.rib.iter().map(|r| r.fuel_pressure_pa)),
+            web_design_front: sz.spars.design_front.iter().map(|d| d.name()).collect(),
+            web_design_rear: sz.spars.design_rear.iter().map(|d| d.name()).collect(),
+            t_spar_cap_front: nums(sz.spars.cap_front.iter().map(|c| c.thickness_m)),
+            t_spar_cap_rear: nums(sz.spars.cap_rear.iter().map(|c| c.thickness_m)),
+            A_spar_cap_front: nums(sz.spars.cap_front.iter().map(|c| c.area_m2)),
+            A_spar_cap_rear: nums(sz.spars.cap_rear.iter().map(|c| c.area_m2)),
             governing: PerComponent::of(&sz.sized, governing),
             margins: PerComponent::of(&sz.sized, margins),
             design_margins: (!design.is_empty()).then_some(Keyed(design)),
@@ -523,6 +535,7 @@ pub struct MassPerStationDoc {
     stringers: Vec<Num>,
     webs: Vec<Num>,
     ribs: Vec<Num>,
+    spar_caps: Vec<Num>,
 }
 
 /// The `mass` object \[kg\]: half wing per component, both wings, factored and input.
@@ -532,6 +545,7 @@ pub struct MassDoc {
     lower_cover: Num,
     webs: Num,
     ribs: Num,
+    spar_caps: Num,
     half_wing: Num,
     wing: Num,
     input_wing: Num,
@@ -552,6 +566,7 @@ impl MassDoc {
             lower_cover: Num(m.lower_cover_kg),
             webs: Num(m.webs_kg),
             ribs: Num(m.ribs_kg),
+            spar_caps: Num(m.spar_caps_kg),
             half_wing: Num(m.half_wing_kg),
             wing: Num(m.wing_kg),
             input_wing: Num(m.input_wing_mass_kg),
@@ -563,6 +578,7 @@ impl MassDoc {
                 stringers: per(|p| p.stringers),
                 webs: per(|p| p.webs),
                 ribs: per(|p| p.ribs),
+                spar_caps: per(|p| p.spar_caps),
             },
             design_wing: r.sizing.design_mass.as_ref().map(|d| Num(d.wing_kg)),
         }

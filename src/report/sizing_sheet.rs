@@ -97,6 +97,10 @@ fn short(c: Criterion) -> &'static str {
         Criterion::StringerTension => "stringer_tension",
         Criterion::ShearBuckling => "buckling",
         Criterion::ShearStrength => "strength",
+        Criterion::WebBendingShearBuckling => "bending_shear",
+        Criterion::TensionFieldStrength => "tension_field",
+        Criterion::WebUprightStrength => "upright",
+        Criterion::SparCapCompression => "cap",
         Criterion::RibBuckling => "buckling",
         Criterion::RibCrushingStrength => "crushing",
         Criterion::RibShearStrength => "shear",
@@ -118,7 +122,14 @@ const COVER_CRITERIA: [Criterion; 7] = [
     Criterion::StringerTension,
     Criterion::MinimumGauge,
 ];
-const WEB_CRITERIA: [Criterion; 3] = [Criterion::ShearBuckling, Criterion::ShearStrength, Criterion::MinimumGauge];
+const WEB_CRITERIA: [Criterion; 6] = [
+    Criterion::ShearBuckling,
+    Criterion::ShearStrength,
+    Criterion::WebBendingShearBuckling,
+    Criterion::TensionFieldStrength,
+    Criterion::WebUprightStrength,
+    Criterion::MinimumGauge,
+];
 const RIB_CRITERIA: [Criterion; 7] = [
     Criterion::RibBuckling,
     Criterion::RibCrushingStrength,
@@ -209,6 +220,9 @@ fn sizing_table(ws: &mut Worksheet, cx: &Context) -> Result<TableLayout, XlsxErr
             _ => component.rib_columns(&mut specs),
         };
         component.result_columns(&mut specs, &crit_keys);
+    }
+    for side in ["front", "rear"] {
+        cap_columns(cx, &mut specs, side);
     }
     let sz_layout = write_formula_table(ws, cx.fm, "Sizing", 0, 0, &specs, n, &[cx.stations, cx.envelope, cx.loads])?;
     ws.set_freeze_panes(1, 1)?;
@@ -375,8 +389,8 @@ fn section_columns<'a>(cx: &'a Context) -> Vec<Spec<'a>> {
             move |s| sections[s].rear_lever_m,
         ),
         Spec::formula(
-            Column::new("N_upper", "kN/m", F::Grouped(3), "Upper cover compression = lower cover tension, N = max(M_max, 0)/(b h): the two covers carry the moment as a couple (Megson §16; docs/far25-and-sizing.md §4.1), ultimate"),
-            "MAX({M_max},0)/({box_width_normal}*{depth})",
+            Column::new("N_upper", "kN/m", F::Grouped(3), "Upper cover compression = lower cover tension, N = (1 − f) max(M_max, 0)/(b h): the two covers carry the moment as a couple (Megson §16; docs/far25-and-sizing.md §4.1), less the share f = spar_cap_bending_fraction of the spar caps (docs/method.md §7.8), ultimate"),
+            "MAX({M_max},0)*(1-spar_cap_bending_fraction)/({box_width_normal}*{depth})",
             move |s| sz.loads.upper[s].compression_npm * 1e-3,
         ),
         Spec::formula(
@@ -384,9 +398,9 @@ fn section_columns<'a>(cx: &'a Context) -> Vec<Spec<'a>> {
                 "N_lower",
                 "kN/m",
                 F::Grouped(3),
-                "Lower cover compression = upper cover tension, N = max(−M_min, 0)/(b h), ultimate",
+                "Lower cover compression = upper cover tension, N = (1 − f) max(−M_min, 0)/(b h), ultimate",
         ),
-            "MAX(-{M_min},0)/({box_width_normal}*{depth})",
+            "MAX(-{M_min},0)*(1-spar_cap_bending_fraction)/({box_width_normal}*{depth})",
             move |s| sz.loads.lower[s].compression_npm * 1e-3,
         ),
         Spec::formula(
@@ -528,16 +542,79 @@ impl<'a> ComponentColumns<'a> {
                 )
             },
         ));
+        self.web_design_columns(specs, side);
         criterion_columns(specs, cx.ac, key, comp, |crit| {
+            let sr = |f: String| format!("IF({{design_{side}}}=\"tension-field\",0,{f})");
             match crit {
                 Criterion::ShearBuckling => CriterionColumn::new(
-                    format!("{name} needed against shear buckling: τ = q/t ≤ K E (t/d)² → t = (|q| d²/(K E))^(1/3) (NACA TN 3781; docs/method.md §7.4)"),
-                    format!("({{q_{side}}}*1000*{{{d}}}^2/(k_web*E_spar))^(1/3)*1000"),
+                    format!("{name} needed against shear buckling (shear-resistant webs; 0 for tension-field ones): τ = q/t ≤ K E (t/d)² → t = (|q| d²/(K E))^(1/3) (NACA TN 3781; docs/method.md §7.4)"),
+                    sr(format!("({{q_{side}}}*1000*{{{d}}}^2/(k_web*E_spar))^(1/3)*1000")),
                 ),
                 Criterion::ShearStrength => CriterionColumn::new(format!("{name} needed for shear strength: q/t ≤ Fsu → t = |q|/Fsu"), format!("{{q_{side}}}*1000/Fsu_spar*1000")),
-                _ => CriterionColumn::new("Minimum web gauge", "min_gauge_web*1000"),
+                Criterion::WebBendingShearBuckling => CriterionColumn::new(
+                    format!("{name} needed against buckling under shear and in-plane bending together (shear-resistant webs), R_b² + R_s² = 1 (NACA TN 3781): t = √u, u the positive root of u³ − A u − B = 0 (Cardano, or the trigonometric form when (B/2)² < (A/3)³; docs/method.md §7.4)"),
+                    sr(format!("SQRT({})", cubic_root_template(&format!("{{A_bs_{side}}}"), &format!("{{B_bs_{side}}}")))),
+                ),
+                Criterion::TensionFieldStrength => CriterionColumn::new(
+                    format!("{name} needed in incomplete diagonal tension (tension-field webs; 0 for shear-resistant ones): τ ≤ τ_all(k) (Kuhn, NACA TN 2661)"),
+                    format!("IF({{design_{side}}}=\"tension-field\",{{t_tf_{side}}},0)"),
+                ),
+                Criterion::WebUprightStrength => CriterionColumn::new(
+                    "Web upright strength: asks nothing of the web (0; its margin is on Margins when web_stiffener_area is given)",
+                    "0",
+                ),
+                _ => CriterionColumn::new(
+                    "Minimum web gauge; a tension-field web at least tension_field_threshold",
+                    format!("IF({{design_{side}}}=\"tension-field\",MAX(min_gauge_web,tension_field_threshold),min_gauge_web)*1000"),
+                ),
             }
         })
+    }
+
+    /// A web's design (shear-resistant or tension-field), the bending stress at its edges and
+    /// the coefficients of its shear–bending cubic, and its tension-field thickness.
+    fn web_design_columns(&self, specs: &mut Vec<Spec<'a>>, side: &'static str) {
+        let cx = self.cx;
+        let sp = &cx.r.sizing.spars;
+        let sz = &cx.r.sizing;
+        let front = side == "front";
+        let web_loads = move |s: usize| if front { sz.loads.web_front[s] } else { sz.loads.web_rear[s] };
+        specs.push(Spec::value(
+            Column::new(&format!("design_{side}"), "", F::General, "Web design the web is sized as: web_design, or with auto the lighter of shear-resistant and tension-field (a value: the comparison of the two sizings; docs/method.md §7.4)"),
+            move |s| (if front { sp.design_front[s] } else { sp.design_rear[s] }).name().into(),
+        ));
+        specs.push(Spec::formula(
+            Column::new(&format!("sigma_b_{side}"), "MPa", F::Fixed(2), "Bending stress at the web's edges: the larger cover compression N/t_e of the two covers times E_spar/E_skin (same strain)"),
+            "MAX({N_upper}/{t_e_upper}*E_spar/E_skin_upper,{N_lower}/{t_e_lower}*E_spar/E_skin_lower)",
+            move |s| web_loads(s).sigma_b_pa * 1e-6,
+        ));
+        let h = format!("{{h_{side}}}");
+        let d = format!("{{d_{side}}}");
+        specs.push(Spec::formula(
+            Column::new(&format!("A_bs_{side}"), "mm4", F::Scientific, "A = (σ_b/C_b)² of the shear–bending cubic, C_b = 23.9 π²/(12(1 − ν²)) E/h² (in-plane bending of a long simply supported plate, Timoshenko & Gere §9.4); in mm, so that the cubic's terms are of order 1"),
+            format!("({{sigma_b_{side}}}*1000000/(23.9*PI()^2/(12*(1-nu_spar^2))*E_spar/{h}^2))^2*1E12"),
+            move |s| {
+                let p = crate::sizing::tension_field::bending_buckling_stress_pa(1.0, &web_panel(cx, s, front));
+                (web_loads(s).sigma_b_pa / p).powi(2) * 1e12
+            },
+        ));
+        specs.push(Spec::formula(
+            Column::new(
+                &format!("B_bs_{side}"),
+                "mm6",
+                F::Scientific,
+                "B = (q/C_s)² of the shear–bending cubic, C_s = K E/d² (τ_cr = C_s t²), in mm",
+            ),
+            format!("({{q_{side}}}*1000/(k_web*E_spar/{d}^2))^2*1E18"),
+            move |s| {
+                let p = crate::sizing::webs::shear_buckling_stress_pa(1.0, &web_panel(cx, s, front));
+                (web_loads(s).q_npm / p).powi(2) * 1e18
+            },
+        ));
+        specs.push(Spec::value(
+            Column::new(&format!("t_tf_{side}"), "mm", F::Fixed(3), "Thinnest web carrying q in incomplete diagonal tension, τ = τ_all(k): k = tanh(0.5 log10(τ/τ_cr)) (Kuhn, NACA TN 2661 eq. 30a), τ_all = 1/((1 − k)/Fsu + 2k/Ftu) at α = 45° (docs/method.md §7.4); found by bisection (the margin formula of Margins is 0 there), a value"),
+            move |s| (crate::sizing::tension_field::web_for_tension_field_m(web_loads(s).q_npm, &web_panel(cx, s, front)) * 1e3).into(),
+        ));
     }
 
     /// The rib: the largest |M|, the cover inertia and the crushing load, then its criteria.
@@ -797,6 +874,85 @@ fn roark_beta_template(r: &str) -> String {
     out
 }
 
+/// A spar's caps (docs/method.md §7.8): the diagonal-tension factor of its sized web, the cap
+/// loads from the diagonal tension and from the bending share, the area and the flange
+/// thickness.
+fn cap_columns<'a>(cx: &'a Context, specs: &mut Vec<Spec<'a>>, side: &'static str) {
+    let sp = &cx.r.sizing.spars;
+    let sz = &cx.r.sizing;
+    let front = side == "front";
+    let loads = move |s: usize| if front { sp.cap_loads_front[s] } else { sp.cap_loads_rear[s] };
+    let cap = move |s: usize| if front { sp.cap_front[s] } else { sp.cap_rear[s] };
+    let (t, q, d, h) =
+        (format!("{{t_web_{side}}}"), format!("{{q_{side}}}"), format!("{{d_{side}}}"), format!("{{h_{side}}}"));
+    let tau = format!("({q}*1000/({t}/1000))");
+    let tau_cr = format!("(k_web*E_spar*({t}/1000/{d})^2)");
+    specs.push(Spec::formula(
+        Column::new(&format!("k_dt_{side}"), "-", F::Fixed(4), "Diagonal-tension factor of the sized web, k = tanh(0.5 log10(τ/τ_cr)) for τ > τ_cr (Kuhn, NACA TN 2661 eq. 30a); 0 for a shear-resistant web"),
+        format!("IF({{design_{side}}}=\"tension-field\",IF({tau}>{tau_cr},TANH(0.5*LOG10({tau}/{tau_cr})),0),0)"),
+        move |s| {
+            let des = if front { sp.design_front[s] } else { sp.design_rear[s] };
+            let web = if front { &sz.sized.web_front[s] } else { &sz.sized.web_rear[s] };
+            let q = if front { sz.loads.web_front[s].q_npm } else { sz.loads.web_rear[s].q_npm };
+            if des == crate::model::WebDesign::TensionField {
+                crate::sizing::tension_field::DiagonalTension::of(web.thickness_m, q, &web_panel(cx, s, front)).k
+            } else {
+                0.0
+            }
+        },
+    ));
+    specs.push(Spec::formula(
+        Column::new(&format!("P_F_{side}"), "kN", F::Grouped(3), "Compression of each cap of the spar from the web's diagonal tension, P_F = k q h cot α/2 with α = 45° (Bruhn eq. C11.9)"),
+        format!("{{k_dt_{side}}}*{q}*{h}/2"),
+        move |s| loads(s).diagonal_tension_n * 1e-3,
+    ));
+    specs.push(Spec::formula(
+        Column::new(&format!("P_b_{side}"), "kN", F::Grouped(3), "Axial load of each cap of the spar from its bending share, P_b = f |M|/(2 h), f = spar_cap_bending_fraction (the four caps carry f M)"),
+        "spar_cap_bending_fraction*{M_abs}/(2*{depth})",
+        move |s| loads(s).bending_n * 1e-3,
+    ));
+    specs.push(Spec::formula(
+        Column::new(
+            &format!("A_cap_{side}"),
+            "mm2",
+            F::Fixed(1),
+            "Area of each cap of the spar, A = max((P_b + P_F)/Fcy, P_b/Ftu) (spar material; exact, not rounded)",
+        ),
+        format!("MAX(({{P_b_{side}}}+{{P_F_{side}}})/Fcy_spar,{{P_b_{side}}}/Ftu_spar)*1000*1000000"),
+        move |s| cap(s).area_m2 * 1e6,
+    ));
+    specs.push(Spec::formula(
+        Column::new(
+            &format!("t_spar_cap_{side}"),
+            "mm",
+            F::Fixed(3),
+            "Cap flange thickness t = A/w_cap, w_cap = spar_cap_width (docs/method.md §7.8)",
+        ),
+        format!("{{A_cap_{side}}}/1000000/spar_cap_width*1000"),
+        move |s| cap(s).thickness_m * 1e3,
+    ));
+}
+
+/// The web panel of station `s` (front or rear) as the sizing used it.
+fn web_panel<'a>(cx: &'a Context, s: usize, front: bool) -> crate::sizing::webs::WebPanel<'a> {
+    let (fp, rp) = crate::sizing::web_panels(cx.ac, &cx.r.sizing.sections[s]);
+    if front {
+        fp
+    } else {
+        rp
+    }
+}
+
+/// Excel form of the positive root of u³ − a u − b = 0 (a, b ≥ 0), as
+/// `sizing::tension_field::positive_cubic_root`: Cardano when (b/2)² ≥ (a/3)³ written
+/// u = w + a/(3w), w = ∛(b/2 + √D) (Vieta's form of the second cube root: no cancelling
+/// difference), else the trigonometric form.
+fn cubic_root_template(a: &str, b: &str) -> String {
+    let d = format!("({b}^2/4-({a}/3)^3)");
+    let w = format!("({b}/2+SQRT({d}))^(1/3)");
+    format!("IF({b}=0,SQRT({a}),IF({d}>=0,{w}+{a}/(3*{w}),2*SQRT({a}/3)*COS(ACOS(1.5*{b}/{a}*SQRT(3/{a}))/3)))")
+}
+
 /// The required-thickness column of a rib criterion.
 fn rib_criterion_column(crit: Criterion) -> CriterionColumn {
     let t_c = "({F_crush}*1000*{depth}^2/({K_rib}*E_rib*{box_width_normal}))^(1/3)*1000";
@@ -847,11 +1003,11 @@ fn covers_te(cx: &Context, key: &str, t_m: f64) -> f64 {
 
 /// The MS template of a criterion: `t` the thickness expression [mm], `te` the equivalent
 /// thickness \[m\] (covers), `f` the rib crushing load expression [kN].
-fn margin_template(key: &str, crit: Criterion, t: &str, te: &str, f: &str) -> String {
+fn margin_template(ac: &Aircraft, key: &str, crit: Criterion, t: &str, te: &str, f: &str) -> String {
     let side = if key == "web_front" { "front" } else { "rear" };
     let nsd = if key.starts_with("skin") { cover_sides(key).n } else { ("", "") };
     let (nc, nt) = (format!("{{Sizing!{}}}", nsd.0), format!("{{Sizing!{}}}", nsd.1));
-    let (q, d) = (format!("{{Sizing!q_{side}}}"), format!("{{Sizing!d_{side}}}"));
+    let q = format!("{{Sizing!q_{side}}}");
     match crit {
         Criterion::CompressionStrength => format!("IF({nc}>0,Fcy_{key}/({nc}*1000/({te}))-1,\"\")"),
         Criterion::SkinBuckling => {
@@ -865,10 +1021,43 @@ fn margin_template(key: &str, crit: Criterion, t: &str, te: &str, f: &str) -> St
         Criterion::StringerTension => {
             format!("IF(smeared_stringer>0,IF({nt}>0,Ftu_stringer/(E_stringer/E_{key}*{nt}*1000/({te}))-1,\"\"),\"\")")
         }
-        Criterion::ShearBuckling => format!("IF({q}>0,k_web*E_spar*({t}/1000/{d})^2/({q}*1000/({t}/1000))-1,\"\")"),
         Criterion::ShearStrength => format!("IF({q}>0,Fsu_spar/({q}*1000/({t}/1000))-1,\"\")"),
+        Criterion::ShearBuckling
+        | Criterion::WebBendingShearBuckling
+        | Criterion::TensionFieldStrength
+        | Criterion::WebUprightStrength => web_margin_template(ac, side, crit, t),
         Criterion::MinimumGauge => "\"\"".into(),
         rib => rib_margin_template(rib, t, f),
+    }
+}
+
+/// The MS template of a web criterion of the design in `{Sizing!design_<side>}` (`""` for the
+/// other design): τ = q/t, τ_cr = K E (t/d)², Kuhn's k and τ_all, R_b and R_s as in
+/// `sizing::webs::web_margin`.
+fn web_margin_template(ac: &Aircraft, side: &str, crit: Criterion, t: &str) -> String {
+    let (q, d, h) = (format!("{{Sizing!q_{side}}}"), format!("{{Sizing!d_{side}}}"), format!("{{Sizing!h_{side}}}"));
+    let design = format!("{{Sizing!design_{side}}}");
+    let tau = format!("({q}*1000/({t}/1000))");
+    let tau_cr = format!("(k_web*E_spar*({t}/1000/{d})^2)");
+    let k = format!("IF({tau}>{tau_cr},TANH(0.5*LOG10({tau}/{tau_cr})),0)");
+    let tf = |body: String| format!("IF({design}=\"tension-field\",{body},\"\")");
+    let sr = |body: String| format!("IF({design}=\"tension-field\",\"\",{body})");
+    match crit {
+        Criterion::ShearBuckling => sr(format!("IF({q}>0,{tau_cr}/{tau}-1,\"\")")),
+        Criterion::WebBendingShearBuckling => {
+            let r_b =
+                format!("({{Sizing!sigma_b_{side}}}*1000000/(23.9*PI()^2/(12*(1-nu_spar^2))*E_spar*({t}/1000/{h})^2))");
+            let r_s = format!("({tau}/{tau_cr})");
+            sr(format!("IF(OR({q}>0,{{Sizing!sigma_b_{side}}}>0),1/SQRT({r_b}^2+{r_s}^2)-1,\"\")"))
+        }
+        Criterion::TensionFieldStrength => tf(format!("IF({q}>0,1/((1-{k})/Fsu_spar+2*{k}/Ftu_spar)/{tau}-1,\"\")")),
+        Criterion::WebUprightStrength
+            if ac.spars.web_stiffener_area_m2.is_some() && ac.stiffening.web_stiffener_pitch_m.is_some() =>
+        {
+            let sigma_u = format!("({k}*{tau}/(web_stiffener_area/({d}*{t}/1000)+0.5*(1-{k})))");
+            tf(format!("IF({k}>0,Fcy_spar/{sigma_u}-1,\"\")"))
+        }
+        _ => "\"\"".into(),
     }
 }
 
@@ -922,8 +1111,12 @@ fn margin_note(name: &str, crit: Criterion, what: &str) -> String {
         Criterion::TensionYieldLimit => "Fty/(N/(SF t_e)) − 1 (limit load)",
         Criterion::StringerCompression => "Fcy_stringer/((E_st/E_s) N/t_e) − 1",
         Criterion::StringerTension => "Ftu_stringer/((E_st/E_s) N/t_e) − 1",
-        Criterion::ShearBuckling => "K E (t/d)²/(q/t) − 1",
+        Criterion::ShearBuckling => "K E (t/d)²/(q/t) − 1 (shear-resistant webs)",
         Criterion::ShearStrength => "Fsu/(q/t) − 1",
+        Criterion::WebBendingShearBuckling => "1/√(R_b² + R_s²) − 1, R_b = σ_b/σ_cr,b, R_s = τ/τ_cr (NACA TN 3781; shear-resistant webs)",
+        Criterion::TensionFieldStrength => "τ_all(k)/(q/t) − 1, k = tanh(0.5 log10(τ/τ_cr)), τ_all = 1/((1 − k)/Fsu + 2k/Ftu) (Kuhn, NACA TN 2661; tension-field webs)",
+        Criterion::WebUprightStrength => "Fcy/σ_u − 1, σ_u = k τ/(A_u/(d t) + 0.5 (1 − k)) (Bruhn C11.13; tension-field webs with web_stiffener_area)",
+        Criterion::SparCapCompression => "Fcy A/(P_b + P_F) − 1",
         Criterion::RibBuckling => "K E (t/h)²/(F/(t b)) − 1",
         Criterion::RibCrushingStrength => "Fcy/(F/(t b)) − 1",
         Criterion::RibShearStrength => "Fsu/(V_r/(t h)) − 1",
@@ -968,6 +1161,16 @@ fn margins_table(
             let set = MarginSet { key, name, prefix: "design_", ids: cx.ids, ac };
             set.columns(&mut specs, &mut ms_cols, [&td, &ted, f_template], move |s| dcomp[s].as_deref());
         }
+    }
+    for side in ["front", "rear"] {
+        let sp = &r.sizing.spars;
+        let k = format!("MS_spar_cap_{side}");
+        specs.push(Spec::formula(
+            Column::new(&k, "-", F::Fixed(3), "Margin of safety of each sized cap of the spar in compression, MS = Fcy A/(P_b + P_F) − 1 (empty where unloaded); red < 0, amber < 0.1"),
+            format!("IF({{Sizing!P_b_{side}}}+{{Sizing!P_F_{side}}}>0,Fcy_spar*{{Sizing!A_cap_{side}}}/1000000/(({{Sizing!P_b_{side}}}+{{Sizing!P_F_{side}}})*1000)-1,\"\")"),
+            move |s| Cached::from(if side == "front" { sp.cap_front[s].margin } else { sp.cap_rear[s].margin }),
+        ));
+        ms_cols.push(k);
     }
     let layout = write_formula_table(ws, cx.fm, "Margins", 0, 0, &specs, n, &[sz, cx.stations])?;
     ws.set_freeze_panes(1, 1)?;
@@ -1110,7 +1313,7 @@ impl<'a> MarginSet<'a> {
         let mut keys: Vec<(String, &str)> = Vec::new();
         for crit in criteria(key, self.ac).iter().copied().filter(|c| *c != Criterion::MinimumGauge) {
             let k = format!("MS_{prefix}{key}_{}", short(crit));
-            let template = margin_template(key, crit, t, te, f);
+            let template = margin_template(self.ac, key, crit, t, te, f);
             specs.push(Spec::formula_rows(
                 Column::new(&k, "-", F::Fixed(3), &margin_note(name, crit, what)),
                 move |s| if checks(s).is_some() { template.clone() } else { "\"\"".into() },
@@ -1300,8 +1503,13 @@ fn mass_per_span_columns<'a>(cx: &'a Context) -> Vec<Spec<'a>> {
             |s| m.per_span[s].ribs,
         ),
         Spec::formula(
+            Column::new("spar_caps", "kg/m", F::Fixed(3), "Spar caps, two per spar, per unit span ρ_spar 2 (A_f + A_r)/cos Λ (docs/method.md §8.1)"),
+            "rho_spar*2*({Sizing!A_cap_front}+{Sizing!A_cap_rear})/1000000/COS(RADIANS({Sizing!sweep}))",
+            |s| m.per_span[s].spar_caps,
+        ),
+        Spec::formula(
             Column::new("total", "kg/m", F::Fixed(3), "Box mass per unit span, the sum"),
-            "SUM({upper_skin}:{ribs})",
+            "SUM({upper_skin}:{spar_caps})",
             |s| m.per_span[s].total(),
         ),
         Spec::formula(
@@ -1375,13 +1583,20 @@ fn mass_totals(cx: &Context, trap: &Trapezoid, first: u32) -> Result<Vec<MassTot
         ("webs", "webs, half wing [kg]", trap.of(&[("", "webs")])?, m.webs_kg, "front and rear spar webs"),
         ("ribs", "ribs, half wing [kg]", trap.of(&[("", "ribs")])?, m.ribs_kg, "rib webs"),
         (
+            "spar_caps",
+            "spar caps, half wing [kg]",
+            trap.of(&[("", "spar_caps")])?,
+            m.spar_caps_kg,
+            "spar caps, front and rear",
+        ),
+        (
             "half_wing",
             "box, half wing [kg]",
-            format!("{}+{}+{}+{}", cell(first), cell(first + 1), cell(first + 2), cell(first + 3)),
+            format!("SUM({}:{})", cell(first), cell(first + 4)),
             m.half_wing_kg,
             "sum of the above",
         ),
-        ("wing", "box, both wings [kg]", format!("2*{}", cell(first + 4)), m.wing_kg, "twice the half wing"),
+        ("wing", "box, both wings [kg]", format!("2*{}", cell(first + 5)), m.wing_kg, "twice the half wing"),
         (
             "input_wing",
             "input wing mass, both wings [kg]",

@@ -215,7 +215,8 @@ fn key(label: &str) -> String {
 }
 
 /// The factored box mass below the Mass totals: 2·(f_covers·(upper + lower cover) +
-/// f_webs·webs + f_ribs·ribs), a formula over the total cells and the named mass factors.
+/// f_webs·(webs + spar caps) + f_ribs·ribs), a formula over the total cells and the named mass
+/// factors.
 pub fn factored_mass_row(
     ws: &mut Worksheet,
     fm: &Formats,
@@ -224,14 +225,15 @@ pub fn factored_mass_row(
     totals: &[(&str, u32, f64)],
 ) -> Result<(), XlsxError> {
     let cell = |key: &str| totals.iter().find(|t| t.0 == key).map(|t| format!("B{}", t.1 + 1));
-    let (Some(u), Some(l), Some(w), Some(r)) = (cell("upper_cover"), cell("lower_cover"), cell("webs"), cell("ribs"))
+    let (Some(u), Some(l), Some(w), Some(r), Some(c)) =
+        (cell("upper_cover"), cell("lower_cover"), cell("webs"), cell("ribs"), cell("spar_caps"))
     else {
         return Ok(());
     };
     let row = totals.iter().map(|t| t.1).max().unwrap_or(0) + 3;
     let cols = [
         Column::new("structure_item", "", F::General, "The sized box with the non-optimum and secondary mass factors of each component (Aircraft mass_factor_covers, _webs, _ribs: joints, fasteners, cut-outs, LE/TE attachments)"),
-        Column::new("mass", "kg", F::Grouped(2), "2 (f_covers (upper + lower cover) + f_webs webs + f_ribs ribs)"),
+        Column::new("mass", "kg", F::Grouped(2), "2 (f_covers (upper + lower cover) + f_webs (webs + spar caps) + f_ribs ribs)"),
         Column::new("note", "", F::General, "What is computed"),
     ];
     let f = &ac.mass_factors;
@@ -239,7 +241,7 @@ pub fn factored_mass_row(
     let cells = vec![vec![
         Value::from("factored box, both wings [kg]"),
         Value::Formula(
-            format!("2*(mass_factor_covers*({u}+{l})+mass_factor_webs*{w}+mass_factor_ribs*{r})"),
+            format!("2*(mass_factor_covers*({u}+{l})+mass_factor_webs*({w}+{c})+mass_factor_ribs*{r})"),
             factored_wing_kg,
         ),
         Value::from(note),

@@ -115,8 +115,8 @@ pub fn standard_summary(ac: &Aircraft, r: &StandardResult, input: &str, outputs:
     let m = &r.sizing.mass;
     let _ = writeln!(
         s,
-        "\nbox mass, half wing: upper cover {:.1} kg, lower cover {:.1} kg, webs {:.1} kg, ribs {:.1} kg = {:.1} kg",
-        m.upper_cover_kg, m.lower_cover_kg, m.webs_kg, m.ribs_kg, m.half_wing_kg
+        "\nbox mass, half wing: upper cover {:.1} kg, lower cover {:.1} kg, webs {:.1} kg, ribs {:.1} kg, spar caps {:.1} kg = {:.1} kg",
+        m.upper_cover_kg, m.lower_cover_kg, m.webs_kg, m.ribs_kg, m.spar_caps_kg, m.half_wing_kg
     );
     let _ = writeln!(
         s,

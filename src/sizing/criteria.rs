@@ -23,6 +23,14 @@ pub enum Criterion {
     ShearBuckling,
     /// Spar web: τ = q/t ≤ Fsu at ultimate load.
     ShearStrength,
+    /// Shear-resistant spar web under shear and in-plane bending: R_b² + R_s² ≤ 1.
+    WebBendingShearBuckling,
+    /// Tension-field spar web: τ ≤ τ_all(k) of Kuhn's incomplete diagonal tension.
+    TensionFieldStrength,
+    /// Upright of a tension-field web: σ_u ≤ Fcy.
+    WebUprightStrength,
+    /// Spar cap in compression: (bending share + diagonal-tension load)/A ≤ Fcy.
+    SparCapCompression,
     /// Rib web under the crushing load: F/(t b) ≤ σ_cr of its panel.
     RibBuckling,
     /// Rib web under the crushing load: F/(t b) ≤ Fcy.
@@ -55,6 +63,10 @@ impl Criterion {
             Criterion::StringerTension => "stringer tension",
             Criterion::ShearBuckling => "shear buckling",
             Criterion::ShearStrength => "shear strength",
+            Criterion::WebBendingShearBuckling => "shear + bending buckling",
+            Criterion::TensionFieldStrength => "diagonal tension strength",
+            Criterion::WebUprightStrength => "web upright strength",
+            Criterion::SparCapCompression => "spar cap compression",
             Criterion::RibBuckling => "rib buckling",
             Criterion::RibCrushingStrength => "rib crushing strength",
             Criterion::RibShearStrength => "rib shear strength",
@@ -77,6 +89,10 @@ impl Criterion {
             Criterion::StringerTension => "stringer_tension",
             Criterion::ShearBuckling => "shear_buckling",
             Criterion::ShearStrength => "shear_strength",
+            Criterion::WebBendingShearBuckling => "bending_shear_buckling",
+            Criterion::TensionFieldStrength => "tension_field_strength",
+            Criterion::WebUprightStrength => "web_upright_strength",
+            Criterion::SparCapCompression => "spar_cap_compression",
             Criterion::RibBuckling => "rib_buckling",
             Criterion::RibCrushingStrength => "rib_crushing_strength",
             Criterion::RibShearStrength => "rib_shear_strength",

@@ -18,6 +18,10 @@ pub struct StationThickness {
     pub web_rear_m: f64,
     /// Rib web.
     pub rib_m: f64,
+    /// Area of each front spar cap \[m²\] (0: none).
+    pub cap_front_m2: f64,
+    /// Area of each rear spar cap \[m²\].
+    pub cap_rear_m2: f64,
 }
 
 /// The as-designed thicknesses of the Stations sheet, when every station gives all five.
@@ -32,6 +36,7 @@ pub fn design_thickness(ac: &Aircraft) -> Option<Vec<StationThickness>> {
                 web_front_m: d.t_web_front_m?,
                 web_rear_m: d.t_web_rear_m?,
                 rib_m: d.t_rib_m?,
+                ..Default::default()
             })
         })
         .collect()
@@ -50,16 +55,21 @@ pub struct MassPerSpan {
     pub webs: f64,
     /// Ribs ρ t_rib b h / s.
     pub ribs: f64,
+    /// Spar caps, two per spar, ρ_spar 2 (A_f + A_r)/cos Λ.
+    pub spar_caps: f64,
 }
 
 impl MassPerSpan {
     /// Sum [kg/m].
     pub fn total(&self) -> f64 {
-        self.upper_skin + self.lower_skin + self.stringers + self.webs + self.ribs
+        self.upper_skin + self.lower_skin + self.stringers + self.webs + self.ribs + self.spar_caps
     }
-    /// Sum with the non-optimum and secondary mass factors of each component [kg/m].
+    /// Sum with the non-optimum and secondary mass factors of each component (the spar caps
+    /// with the webs') [kg/m].
     pub fn factored(&self, f: &MassFactors) -> f64 {
-        f.covers * (self.upper_skin + self.lower_skin + self.stringers) + f.webs * self.webs + f.ribs * self.ribs
+        f.covers * (self.upper_skin + self.lower_skin + self.stringers)
+            + f.webs * (self.webs + self.spar_caps)
+            + f.ribs * self.ribs
     }
 }
 
@@ -76,6 +86,8 @@ pub struct MassBreakdown {
     pub webs_kg: f64,
     /// Ribs, half wing \[kg\].
     pub ribs_kg: f64,
+    /// Spar caps, half wing \[kg\].
+    pub spar_caps_kg: f64,
     /// Half-wing box \[kg\].
     pub half_wing_kg: f64,
     /// Both wings \[kg\].
@@ -91,7 +103,7 @@ pub struct MassBreakdown {
 /// ρ t h and ribs ρ t_rib b⊥ h / s (ribs normal to the axis at the pitch s along it), and one
 /// unit of span is 1/cos Λ of axis. So per unit span covers weigh ρ t_e b⊥/cos Λ = ρ t_e b (the
 /// streamwise width), webs ρ t h/cos Λ, ribs ρ t_rib b⊥ h/(s cos Λ); the stringers have their
-/// own density. Rib vertical stiffeners, b⊥/d of them per rib (smeared, d their pitch), add
+/// own density. The spar caps, two per spar, weigh ρ_spar 2 (A_f + A_r)/cos Λ. Rib vertical stiffeners, b⊥/d of them per rib (smeared, d their pitch), add
 /// ρ_rib A h (b⊥/d)/(s cos Λ) = ρ_rib A h b/(d s).
 pub fn mass_per_span(ac: &Aircraft, sec: &BoxSection, t: &StationThickness) -> MassPerSpan {
     let m = &ac.materials;
@@ -110,6 +122,7 @@ pub fn mass_per_span(ac: &Aircraft, sec: &BoxSection, t: &StationThickness) -> M
             * b
             * sec.depth_m
             / s.rib_pitch_m,
+        spar_caps: m.spar.density_kg_m3 * 2.0 * (t.cap_front_m2 + t.cap_rear_m2) * axis_per_span,
     }
 }
 
@@ -127,7 +140,8 @@ pub fn mass_breakdown(ac: &Aircraft, sections: &[BoxSection], t: &[StationThickn
     let lower_cover_kg = int(&|m| m.lower_skin + 0.5 * m.stringers);
     let webs_kg = int(&|m| m.webs);
     let ribs_kg = int(&|m| m.ribs);
-    let half = upper_cover_kg + lower_cover_kg + webs_kg + ribs_kg;
+    let spar_caps_kg = int(&|m| m.spar_caps);
+    let half = upper_cover_kg + lower_cover_kg + webs_kg + ribs_kg + spar_caps_kg;
     let input_half = integrate_trapezoid(&y, |i| ac.stations[i].mass_kg_per_m);
     let factored_half = integrate_trapezoid(&y, |i| per_span[i].factored(&ac.mass_factors));
     MassBreakdown {
@@ -136,6 +150,7 @@ pub fn mass_breakdown(ac: &Aircraft, sections: &[BoxSection], t: &[StationThickn
         lower_cover_kg,
         webs_kg,
         ribs_kg,
+        spar_caps_kg,
         half_wing_kg: half,
         wing_kg: 2.0 * half,
         factored_wing_kg: 2.0 * factored_half,

@@ -2,6 +2,7 @@
 //! envelope and the per-case loads to thicknesses, governing criteria and cases, margins, and
 //! the box mass.
 
+pub mod caps;
 pub(crate) mod component;
 pub mod covers;
 pub(crate) mod criteria;
@@ -11,6 +12,7 @@ pub mod plates;
 pub mod rib_loads;
 pub mod ribs;
 pub mod stiffness;
+pub mod tension_field;
 pub mod webs;
 
 pub use component::ComponentResult;
@@ -77,6 +79,27 @@ pub struct DesignLoads {
     pub f_crush: Vec<(f64, usize)>,
     /// Every design load of the ribs.
     pub rib: Vec<RibLoads>,
+    /// Front web design loads (q, case, bending stress at its edges).
+    pub web_front: Vec<webs::WebLoads>,
+    /// Rear web design loads.
+    pub web_rear: Vec<webs::WebLoads>,
+}
+
+/// Per station, the design each web was sized as and the sized spar caps of each spar.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct SparResults {
+    /// Front web design (shear-resistant or tension-field).
+    pub design_front: Vec<crate::model::WebDesign>,
+    /// Rear web design.
+    pub design_rear: Vec<crate::model::WebDesign>,
+    /// Front spar cap loads.
+    pub cap_loads_front: Vec<caps::CapLoads>,
+    /// Rear spar cap loads.
+    pub cap_loads_rear: Vec<caps::CapLoads>,
+    /// Front spar caps.
+    pub cap_front: Vec<caps::CapResult>,
+    /// Rear spar caps.
+    pub cap_rear: Vec<caps::CapResult>,
 }
 
 /// The sizing of the whole half wing.
@@ -90,6 +113,8 @@ pub struct Sizing {
     pub sized: Components<ComponentResult>,
     /// Checks of the as-designed thicknesses, where given.
     pub design: Components<Option<Vec<Check>>>,
+    /// Web designs and spar caps.
+    pub spars: SparResults,
     /// Mass of the sized box.
     pub mass: MassBreakdown,
     /// Mass of the as-designed box (when every station gives every thickness).
@@ -204,8 +229,11 @@ fn size_covers(
     panels: &CoverPanels,
 ) -> StationCovers {
     let g = &ac.min_gauge;
+    // the covers carry (1 − f) of M, the spar caps f (docs/method.md §7.8)
+    let share = 1.0 - ac.spars.cap_bending_fraction;
     let size_at = |sec: &BoxSection| {
-        let (up, lo) = cover_loads(env.m.max[s], env.m.max_case[s], env.m.min[s], env.m.min_case[s], sec);
+        let (up, lo) =
+            cover_loads(share * env.m.max[s], env.m.max_case[s], share * env.m.min[s], env.m.min_case[s], sec);
         let upper = covers::size_cover(&up, &panels.upper, g.skin_m, &Rounding::covers(ac));
         let lower = covers::size_cover(&lo, &panels.lower, g.skin_m, &Rounding::covers(ac));
         StationCovers { upper_loads: up, lower_loads: lo, upper, lower }
@@ -227,15 +255,34 @@ fn size_covers(
     c
 }
 
-/// The web panels of a section: each web's depth and its buckling panel width.
-fn web_panels<'a>(ac: &'a Aircraft, sec: &BoxSection) -> (WebPanel<'a>, WebPanel<'a>) {
+/// The web panels of a section: each web's depth, its buckling panel width and its design.
+pub fn web_panels<'a>(ac: &'a Aircraft, sec: &BoxSection) -> (WebPanel<'a>, WebPanel<'a>) {
     let web_panel = |h: f64| WebPanel {
         depth_m: h,
         panel_width_m: WebPanel::panel_width(h, ac.stiffening.web_stiffener_pitch_m),
         k_web: ac.buckling.k_web,
         material: &ac.materials.spar,
+        design: ac.spars.web_design,
+        tension_field_threshold_m: ac.spars.tension_field_threshold_m,
+        upright_area_m2: ac.spars.web_stiffener_area_m2.filter(|_| ac.stiffening.web_stiffener_pitch_m.is_some()),
     };
     (web_panel(sec.h_front_m), web_panel(sec.h_rear_m))
+}
+
+/// The bending stress at the web edges, in the spar material: the larger compressive stress of the
+/// two sized covers, N/t_e, times E_spar/E_skin (web and cover at the same strain; the
+/// envelope of |M| over the cases, conservative when the largest q comes from another case).
+fn web_bending_stress_pa(
+    ac: &Aircraft,
+    panels: &CoverPanels,
+    (up, upper): (&CoverLoads, &ComponentResult),
+    (lo, lower): (&CoverLoads, &ComponentResult),
+) -> f64 {
+    let stress = |loads: &CoverLoads, r: &ComponentResult, panel: &CoverPanel, e: f64| {
+        loads.compression_npm / covers::equivalent_thickness_m(r.thickness_m, panel) * ac.materials.spar.e_pa / e
+    };
+    let m = &ac.materials;
+    stress(up, upper, &panels.upper, m.upper_skin.e_pa).max(stress(lo, lower, &panels.lower, m.lower_skin.e_pa))
 }
 
 /// Warnings for the components of a station that need more than the largest standard gauge.
@@ -264,6 +311,7 @@ pub fn size(ac: &Aircraft, cases: &[LoadCase], loads: &SpanLoads) -> Sizing {
     let mut sized = Components::default();
     let mut design = Components::default();
     let mut warnings = Vec::new();
+    let mut spars = SparResults::default();
 
     // the covers first: their thicknesses set the cover lever arm (the depth of the sections)
     let station_covers: Vec<StationCovers> =
@@ -276,8 +324,11 @@ pub fn size(ac: &Aircraft, cases: &[LoadCase], loads: &SpanLoads) -> Sizing {
     for (s, ((sec, st), c)) in sections.iter().zip(&ac.stations).zip(station_covers).enumerate() {
         let StationCovers { upper_loads: up, lower_loads: lo, upper, lower } = c;
         let (fp, rp) = web_panels(ac, sec);
-        let front = webs::size_web(q_front[s].0, q_front[s].1, &fp, g.web_m, &Rounding::webs(ac));
-        let rear = webs::size_web(q_rear[s].0, q_rear[s].1, &rp, g.web_m, &Rounding::webs(ac));
+        let sigma_b = web_bending_stress_pa(ac, &panels, (&up, &upper), (&lo, &lower));
+        let wl = |q: (f64, usize)| webs::WebLoads { q_npm: q.0, case: q.1, sigma_b_pa: sigma_b };
+        let (front_loads, rear_loads) = (wl(q_front[s]), wl(q_rear[s]));
+        let (front, front_design) = webs::size_web(&front_loads, &fp, g.web_m, &Rounding::webs(ac));
+        let (rear, rear_design) = webs::size_web(&rear_loads, &rp, g.web_m, &Rounding::webs(ac));
         // rib crushing from the largest |M| with the sized covers
         let (m_abs, m_case) = env.m.abs_max(s);
         let f = panels.crushing_load_n(ac, sec, m_abs, upper.thickness_m, lower.thickness_m);
@@ -299,8 +350,46 @@ pub fn size(ac: &Aircraft, cases: &[LoadCase], loads: &SpanLoads) -> Sizing {
         let d = &st.design;
         design.skin_upper.push(d.t_skin_upper_m.map(|t| covers::check_cover(t, &up, &panels.upper, g.skin_m)));
         design.skin_lower.push(d.t_skin_lower_m.map(|t| covers::check_cover(t, &lo, &panels.lower, g.skin_m)));
-        design.web_front.push(d.t_web_front_m.map(|t| webs::check_web(t, q_front[s].0, q_front[s].1, &fp, g.web_m)));
-        design.web_rear.push(d.t_web_rear_m.map(|t| webs::check_web(t, q_rear[s].0, q_rear[s].1, &rp, g.web_m)));
+        design.web_front.push(d.t_web_front_m.map(|t| webs::check_web(t, &front_loads, &fp, front_design, g.web_m)));
+        design.web_rear.push(d.t_web_rear_m.map(|t| webs::check_web(t, &rear_loads, &rp, rear_design, g.web_m)));
+        let (m_abs, m_case) = env.m.abs_max(s);
+        for (web, loads, panel, des, h, out_loads, out_cap, out_design) in [
+            (
+                &front,
+                &front_loads,
+                &fp,
+                front_design,
+                sec.h_front_m,
+                &mut spars.cap_loads_front,
+                &mut spars.cap_front,
+                &mut spars.design_front,
+            ),
+            (
+                &rear,
+                &rear_loads,
+                &rp,
+                rear_design,
+                sec.h_rear_m,
+                &mut spars.cap_loads_rear,
+                &mut spars.cap_rear,
+                &mut spars.design_rear,
+            ),
+        ] {
+            let dt = tension_field::DiagonalTension::of(web.thickness_m, loads.q_npm, panel);
+            let cap_loads = caps::CapLoads {
+                bending_n: ac.spars.cap_bending_fraction * m_abs / (2.0 * sec.depth_m),
+                bending_case: m_case,
+                diagonal_tension_n: if des == crate::model::WebDesign::TensionField {
+                    dt.cap_load_n(loads.q_npm, h)
+                } else {
+                    0.0
+                },
+                diagonal_tension_case: loads.case,
+            };
+            out_cap.push(caps::size_cap(&cap_loads, &ac.materials.spar, ac.spars.cap_width_m));
+            out_loads.push(cap_loads);
+            out_design.push(des);
+        }
         design.rib.push(d.t_rib_m.map(|t| {
             // the crushing load of the as-designed covers when given, else of the sized ones
             let (tu, tl) =
@@ -315,6 +404,8 @@ pub fn size(ac: &Aircraft, cases: &[LoadCase], loads: &SpanLoads) -> Sizing {
         design_loads.q_rear.push(q_rear[s]);
         design_loads.f_crush.push((f, m_case));
         design_loads.rib.push(rib_loads);
+        design_loads.web_front.push(front_loads);
+        design_loads.web_rear.push(rear_loads);
         sized.skin_upper.push(upper);
         sized.skin_lower.push(lower);
         sized.web_front.push(front);
@@ -322,9 +413,13 @@ pub fn size(ac: &Aircraft, cases: &[LoadCase], loads: &SpanLoads) -> Sizing {
         sized.rib.push(rib);
     }
 
-    let mass = mass::mass_breakdown(ac, &sections, &sized.thickness());
+    let mut thickness = sized.thickness();
+    for (t, (f, r)) in thickness.iter_mut().zip(spars.cap_front.iter().zip(&spars.cap_rear)) {
+        (t.cap_front_m2, t.cap_rear_m2) = (f.area_m2, r.area_m2);
+    }
+    let mass = mass::mass_breakdown(ac, &sections, &thickness);
     let design_mass = mass::design_thickness(ac).map(|t| mass::mass_breakdown(ac, &sections, &t));
-    Sizing { sections, loads: design_loads, sized, design, mass, design_mass, warnings }
+    Sizing { sections, loads: design_loads, sized, design, spars, mass, design_mass, warnings }
 }
 
 impl Components<ComponentResult> {
@@ -337,6 +432,7 @@ impl Components<ComponentResult> {
                 web_front_m: self.web_front[s].thickness_m,
                 web_rear_m: self.web_rear[s].thickness_m,
                 rib_m: self.rib[s].thickness_m,
+                ..Default::default()
             })
             .collect()
     }

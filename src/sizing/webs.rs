@@ -1,10 +1,11 @@
 //! Spar webs: the shear split between the spars in proportion to h², the Bredt–Batho torsion
 //! flow, and the web thickness for shear buckling and shear strength (docs/method.md §7.4).
 
-use crate::model::{BoxSection, Material};
+use crate::model::{BoxSection, Material, WebDesign};
 use crate::sizing::component::ComponentResult;
 use crate::sizing::criteria::{margin_of_safety, Check, Criterion};
 use crate::sizing::gauges::Rounding;
+use crate::sizing::tension_field::{self, DiagonalTension};
 
 /// The single closed cell of the box as the web shear flows see it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -71,6 +72,12 @@ pub struct WebPanel<'a> {
     pub k_web: f64,
     /// Web material.
     pub material: &'a Material,
+    /// Shear-resistant, tension-field or auto (resolved per station by [`resolve_design`]).
+    pub design: WebDesign,
+    /// The least thickness of a tension-field web \[m\].
+    pub tension_field_threshold_m: f64,
+    /// Area of one upright at the pitch `panel_width_m` \[m²\] (None: not checked).
+    pub upright_area_m2: Option<f64>,
 }
 
 impl WebPanel<'_> {
@@ -78,6 +85,18 @@ impl WebPanel<'_> {
     pub fn panel_width(depth_m: f64, stiffener_pitch_m: Option<f64>) -> f64 {
         stiffener_pitch_m.map_or(depth_m, |p| p.min(depth_m))
     }
+}
+
+/// The design loads of one web (ultimate): |q|, its case, and the bending stress at its edges
+/// (the cover stress there in the web's material, the largest of the two covers).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct WebLoads {
+    /// Design |q| \[N/m\].
+    pub q_npm: f64,
+    /// Its case.
+    pub case: usize,
+    /// Bending stress at the web's edges σ_b \[Pa\].
+    pub sigma_b_pa: f64,
 }
 
 /// Shear buckling stress τ_cr = K E (t/d)² \[Pa\] (long plate in shear; K = 4.83 for k_s = 5.35,
@@ -97,38 +116,99 @@ pub fn web_for_strength_m(q_npm: f64, panel: &WebPanel) -> f64 {
     q_npm.abs() / panel.material.fsu_pa
 }
 
-/// Margin of a web of thickness `t_m` under |q| against `criterion`.
-pub fn web_margin(criterion: Criterion, t_m: f64, q_npm: f64, panel: &WebPanel) -> Option<f64> {
-    let tau = q_npm.abs() / t_m;
+/// The design of a web under `loads`: as given, or for `Auto` the lighter of the two (the
+/// largest requirement of each; a tie stays shear-resistant) (docs/method.md §7.4).
+pub fn resolve_design(loads: &WebLoads, panel: &WebPanel, min_gauge_m: f64) -> WebDesign {
+    match panel.design {
+        WebDesign::Auto => {
+            let need =
+                |d| web_requirements(loads, panel, d, min_gauge_m).iter().map(|c| c.required_m).fold(0.0, f64::max);
+            if need(WebDesign::TensionField) < need(WebDesign::ShearResistant) {
+                WebDesign::TensionField
+            } else {
+                WebDesign::ShearResistant
+            }
+        }
+        d => d,
+    }
+}
+
+/// Margin of a web of thickness `t_m` of design `design` under `loads` against `criterion`.
+pub fn web_margin(
+    criterion: Criterion,
+    t_m: f64,
+    loads: &WebLoads,
+    panel: &WebPanel,
+    design: WebDesign,
+) -> Option<f64> {
+    let q = loads.q_npm;
+    let tau = q.abs() / t_m;
+    let tf = design == WebDesign::TensionField;
     match criterion {
-        Criterion::ShearBuckling => margin_of_safety(shear_buckling_stress_pa(t_m, panel), tau),
+        Criterion::ShearBuckling if !tf => margin_of_safety(shear_buckling_stress_pa(t_m, panel), tau),
         Criterion::ShearStrength => margin_of_safety(panel.material.fsu_pa, tau),
+        Criterion::WebBendingShearBuckling if !tf => {
+            tension_field::bending_shear_margin(t_m, q, loads.sigma_b_pa, panel)
+        }
+        Criterion::TensionFieldStrength if tf => DiagonalTension::of(t_m, q, panel).margin(),
+        Criterion::WebUprightStrength if tf => panel.upright_area_m2.and_then(|a| {
+            let s = DiagonalTension::of(t_m, q, panel).upright_stress_pa(a, panel.panel_width_m, t_m);
+            margin_of_safety(panel.material.fcy_pa, s)
+        }),
         _ => None,
     }
 }
 
-/// The requirements of a web under its design shear flow `q_npm` from case `case`.
-pub fn web_requirements(q_npm: f64, case: usize, panel: &WebPanel, min_gauge_m: f64) -> Vec<Check> {
-    let check = |criterion, required_m, case| Check { criterion, required_m, case, margin: None };
+/// The requirements of a web of design `design` under `loads`: shear-resistant webs against
+/// shear buckling, strength and the shear–bending interaction; tension-field webs against
+/// strength and Kuhn's allowable (their uprights' margin asks nothing of the web: required 0),
+/// at least `tension_field_threshold` thick (their minimum gauge: thinner webs in diagonal
+/// tension wrinkle and work their fasteners). The criteria of the other design require 0.
+pub fn web_requirements(loads: &WebLoads, panel: &WebPanel, design: WebDesign, min_gauge_m: f64) -> Vec<Check> {
+    let case = Some(loads.case);
+    let check = |criterion, required_m| Check { criterion, required_m, case, margin: None };
+    let q = loads.q_npm;
+    let tf = design == WebDesign::TensionField;
+    let sr = |t: f64| if tf { 0.0 } else { t };
+    let tfr = |t: f64| if tf { t } else { 0.0 };
     vec![
-        check(Criterion::ShearBuckling, web_for_buckling_m(q_npm, panel), Some(case)),
-        check(Criterion::ShearStrength, web_for_strength_m(q_npm, panel), Some(case)),
-        check(Criterion::MinimumGauge, min_gauge_m, None),
+        check(Criterion::ShearBuckling, sr(web_for_buckling_m(q, panel))),
+        check(Criterion::ShearStrength, web_for_strength_m(q, panel)),
+        check(
+            Criterion::WebBendingShearBuckling,
+            sr(tension_field::web_for_bending_shear_m(q, loads.sigma_b_pa, panel)),
+        ),
+        check(Criterion::TensionFieldStrength, tfr(tension_field::web_for_tension_field_m(q, panel))),
+        check(Criterion::WebUprightStrength, 0.0),
+        Check {
+            criterion: Criterion::MinimumGauge,
+            required_m: if tf { min_gauge_m.max(panel.tension_field_threshold_m) } else { min_gauge_m },
+            case: None,
+            margin: None,
+        },
     ]
 }
 
-/// Size a web for its design shear flow.
-pub fn size_web(q_npm: f64, case: usize, panel: &WebPanel, min_gauge_m: f64, rounding: &Rounding) -> ComponentResult {
-    ComponentResult::from_requirements(web_requirements(q_npm, case, panel, min_gauge_m), rounding, |c, t| {
-        web_margin(c, t, q_npm, panel)
-    })
+/// Size a web for its design loads; returns the result and the design it was sized as.
+pub fn size_web(
+    loads: &WebLoads,
+    panel: &WebPanel,
+    min_gauge_m: f64,
+    rounding: &Rounding,
+) -> (ComponentResult, WebDesign) {
+    let design = resolve_design(loads, panel, min_gauge_m);
+    let r =
+        ComponentResult::from_requirements(web_requirements(loads, panel, design, min_gauge_m), rounding, |c, t| {
+            web_margin(c, t, loads, panel, design)
+        });
+    (r, design)
 }
 
-/// Check a given web thickness.
-pub fn check_web(t_m: f64, q_npm: f64, case: usize, panel: &WebPanel, min_gauge_m: f64) -> Vec<Check> {
-    let mut checks = web_requirements(q_npm, case, panel, min_gauge_m);
+/// Check a given web thickness (of the design it was sized as, `design`).
+pub fn check_web(t_m: f64, loads: &WebLoads, panel: &WebPanel, design: WebDesign, min_gauge_m: f64) -> Vec<Check> {
+    let mut checks = web_requirements(loads, panel, design, min_gauge_m);
     for c in checks.iter_mut() {
-        c.margin = web_margin(c.criterion, t_m, q_npm, panel);
+        c.margin = web_margin(c.criterion, t_m, loads, panel, design);
     }
     checks
 }

@@ -127,7 +127,9 @@ proptest! {
         mass in 0.0f64..100.0,
         lambda in 1.5f64..50.0,
     ) {
-        let ac = wing(n, taper, mass, 100.0, 0.0);
+        let mut ac = wing(n, taper, mass, 100.0, 0.0);
+        // the laws of one design (a tension-field web's allowable depends on k, not a power law)
+        ac.spars.web_design = wingbox::model::WebDesign::ShearResistant;
         let (l, s) = run(&ac);
         let big = size_under(&ac, &scaled(&l, lambda));
         let comps = [("skin_upper", &s.sized.skin_upper, &big.sized.skin_upper), ("skin_lower", &s.sized.skin_lower, &big.sized.skin_lower),

@@ -100,8 +100,9 @@ fn headers_have_notes_sizing_is_live_and_names_exist() {
             // value (docs/method.md §6.3): as a formula it would be circular
             // the rib bay shear V_rib (the largest over the cases of a difference of each case's
             // interpolated shear, Loads sheet) and the tank-end fuel head p_fuel (per case n at
-            // the tank ends) are values with their formula in the note (docs/method.md §7.5)
-            let value_cols: Vec<u32> = ["depth [m]", "V_rib [kN]", "p_fuel [kPa]"]
+            // the tank ends) are values with their formula in the note (docs/method.md §7.5), and so
+            // is each web's tension-field thickness t_tf (a bisection, §7.4)
+            let value_cols: Vec<u32> = ["depth [m]", "V_rib [kN]", "p_fuel [kPa]", "t_tf_front [mm]", "t_tf_rear [mm]"]
                 .iter()
                 .filter_map(|h| {
                     cells
@@ -110,7 +111,7 @@ fn headers_have_notes_sizing_is_live_and_names_exist() {
                         .map(|c| c.col)
                 })
                 .collect();
-            assert_eq!(value_cols.len(), 3, "Sizing has depth, V_rib and p_fuel");
+            assert_eq!(value_cols.len(), 5, "Sizing has depth, V_rib, p_fuel and t_tf");
             for sheet in ["Sizing", "Margins", "Mass"] {
                 let bad: Vec<String> = cells
                     .iter()

@@ -40,6 +40,7 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
         gauges: _,
         plate: _,
         fuel_density_kg_m3: _,
+        spars: _,
         mass_factors: _,
         wing_lift_fraction: _,
         lift_scaling: _,
@@ -96,6 +97,7 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
         with("explicit_cases", &|a| a.explicit_cases.clear()),
         with("warnings", &|a| a.warnings.push("x".into())),
         with("kink_angle", &|a| a.kink_angle_rad = 0.1),
+        with("spars", &|a| a.spars.cap_bending_fraction = 0.3),
     ]
 }
 

@@ -22,6 +22,7 @@ mod loads_closed_form;
 mod loads_properties;
 mod ribs;
 mod sizing_equations;
+mod spars;
 mod stiffness_box;
 mod structure;
 mod tuned_gust_definition;

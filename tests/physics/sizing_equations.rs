@@ -2,10 +2,10 @@
 
 use proptest::prelude::*;
 use wingbox::model::builtin_material;
-use wingbox::model::RibStiffeners;
+use wingbox::model::{RibStiffeners, WebDesign};
 use wingbox::sizing::covers::{self, CoverLoads, CoverPanel};
 use wingbox::sizing::ribs::{self, RibLoads, RibPanel};
-use wingbox::sizing::webs::{self, WebPanel};
+use wingbox::sizing::webs::{self, WebLoads, WebPanel};
 use wingbox::sizing::{Criterion, Rounding};
 
 /// No gauges, no plate: the requirement itself.
@@ -131,11 +131,18 @@ proptest! {
     }
 
     #[test]
-    fn webs_meet_the_governing_equation_and_every_margin(q in 0.0f64..3e6, h in 0.05f64..1.5, pitch in proptest::option::of(0.05f64..1.0)) {
+    fn webs_meet_the_governing_equation_and_every_margin(
+        q in 0.0f64..3e6, sigma in 0.0f64..4e8, h in 0.05f64..1.5, pitch in proptest::option::of(0.05f64..1.0),
+        design in prop_oneof![Just(WebDesign::ShearResistant), Just(WebDesign::TensionField), Just(WebDesign::Auto)],
+    ) {
         let mat = al();
-        let panel = WebPanel { depth_m: h, panel_width_m: WebPanel::panel_width(h, pitch), k_web: 4.83, material: &mat };
-        let r = webs::size_web(q, 3, &panel, 0.5e-3, &EXACT);
+        let panel = WebPanel {
+            depth_m: h, panel_width_m: WebPanel::panel_width(h, pitch), k_web: 4.83, material: &mat,
+            design, tension_field_threshold_m: 1.6e-3, upright_area_m2: None,
+        };
+        let (r, resolved) = webs::size_web(&WebLoads { q_npm: q, case: 3, sigma_b_pa: sigma }, &panel, 0.5e-3, &EXACT);
         check_component(&r)?;
+        prop_assert!(resolved != WebDesign::Auto);
     }
 
     #[test]
@@ -188,9 +195,18 @@ fn buckling_with_stringers_solves_the_cubic() {
 fn gauges_round_up_and_keep_margins_positive() {
     let mut mat = al();
     mat.e_pa = 73.1e9;
-    let panel = WebPanel { depth_m: 0.5, panel_width_m: 0.5, k_web: 4.83, material: &mat };
+    let panel = WebPanel {
+        depth_m: 0.5,
+        panel_width_m: 0.5,
+        k_web: 4.83,
+        material: &mat,
+        design: WebDesign::ShearResistant,
+        tension_field_threshold_m: 1.6e-3,
+        upright_area_m2: None,
+    };
     let gauges = [0.5e-3, 0.8e-3, 1.0e-3, 1.27e-3, 1.6e-3, 2.0e-3];
-    let r = webs::size_web(5_000.0, 0, &panel, 0.5e-3, &Rounding { sheet_gauges_m: &gauges, plate: None });
+    let loads = WebLoads { q_npm: 5_000.0, case: 0, sigma_b_pa: 0.0 };
+    let (r, _) = webs::size_web(&loads, &panel, 0.5e-3, &Rounding { sheet_gauges_m: &gauges, plate: None });
     // buckling needs (5000·0.5²/(4.83·73.1e9))^(1/3) = 1.52 mm -> the 1.6 mm gauge
     assert!((r.required_m - 1.5244e-3).abs() < 1e-6, "{}", r.required_m);
     assert_eq!(r.thickness_m, 1.6e-3);
