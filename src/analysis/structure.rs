@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::analysis::standard::StandardResult;
 use crate::beam::from_aircraft::{axis_positions_m, beam_model, nodal_loads_from_diagrams, station_stiffness};
-use crate::beam::{modal_analysis, solve_static, BeamModel, MassFormulation, StaticSolution};
+use crate::beam::{first_bending_and_torsion, solve_static, BeamModel, MassFormulation, StaticSolution};
 use crate::error::{Error, Result};
 use crate::loads;
 use crate::model::{Aircraft, CaseKind, LoadCase};
@@ -86,7 +86,7 @@ pub fn analyse(ac: &Aircraft, r: &StandardResult) -> Result<StructureResult> {
     let mut frequencies = Vec::new();
     for (name, beam) in &beams {
         // a beam without mass (no Stations mass, no fuel) has no finite frequency: say so
-        let (bending_hz, torsion_hz) = match modal_analysis(beam, MassFormulation::Consistent) {
+        let (bending_hz, torsion_hz) = match first_bending_and_torsion(beam, MassFormulation::Consistent) {
             Ok(modes) => (modes.first_bending().map(|m| m.frequency_hz), modes.first_torsion().map(|m| m.frequency_hz)),
             Err(e) => {
                 warnings.push(format!("natural frequencies of mass case {name}: {e}"));

@@ -5,6 +5,7 @@
 //! (all three DOFs zero), so the free system is the global one without its first three rows
 //! and columns.
 
+use super::band::SymBand;
 use super::element::{self, Matrix6};
 use super::model::BeamModel;
 use super::BeamError;
@@ -40,42 +41,61 @@ pub enum MassFormulation {
     Lumped,
 }
 
-fn scatter(global: &mut DMatrix<f64>, first_node: usize, local: &Matrix6) {
-    let base = DOF_PER_NODE * first_node;
-    for (i, row) in local.iter().enumerate() {
-        for (j, v) in row.iter().enumerate() {
-            global[(base + i, base + j)] += v;
+/// Where assembled entries go: a dense global matrix, or the free block of a band matrix.
+trait Target {
+    /// Add `v` at global DOFs (i, j).
+    fn add(&mut self, i: usize, j: usize, v: f64);
+}
+
+impl Target for DMatrix<f64> {
+    fn add(&mut self, i: usize, j: usize, v: f64) {
+        self[(i, j)] += v;
+    }
+}
+
+/// The free block (root DOFs removed) of a global matrix, stored as a [`SymBand`]: global DOF
+/// g is free DOF g − 3; entries of the clamped root are dropped.
+struct FreeBand(SymBand);
+
+impl Target for FreeBand {
+    fn add(&mut self, i: usize, j: usize, v: f64) {
+        if i >= DOF_PER_NODE && j >= DOF_PER_NODE {
+            self.0.add_lower(i - DOF_PER_NODE, j - DOF_PER_NODE, v);
         }
     }
 }
 
-/// Global stiffness matrix (3n × 3n), unconstrained. Errors for an invalid model.
-pub fn stiffness_matrix(model: &BeamModel) -> Result<DMatrix<f64>, BeamError> {
-    model.validate()?;
-    let n = DOF_PER_NODE * model.n_nodes();
-    let mut k = DMatrix::zeros(n, n);
-    for e in 0..model.n_elements() {
-        scatter(&mut k, e, &element::stiffness(&model.element(e)));
+/// Half-bandwidth of every assembled matrix: an element couples the 6 DOFs of two neighbouring
+/// nodes, so |i − j| ≤ 5.
+pub const BANDWIDTH: usize = 2 * DOF_PER_NODE - 1;
+
+fn scatter(global: &mut impl Target, first_node: usize, local: &Matrix6) {
+    let base = DOF_PER_NODE * first_node;
+    for (i, row) in local.iter().enumerate() {
+        for (j, v) in row.iter().enumerate() {
+            global.add(base + i, base + j, *v);
+        }
     }
-    Ok(k)
 }
 
-/// Global mass matrix (3n × 3n), unconstrained. Errors for an invalid model.
-pub fn mass_matrix(model: &BeamModel, formulation: MassFormulation) -> Result<DMatrix<f64>, BeamError> {
-    model.validate()?;
-    let n = DOF_PER_NODE * model.n_nodes();
-    let mut m = DMatrix::zeros(n, n);
+fn assemble_stiffness(model: &BeamModel, k: &mut DMatrix<f64>) {
+    for e in 0..model.n_elements() {
+        scatter(k, e, &element::stiffness(&model.element(e)));
+    }
+}
+
+fn assemble_mass(model: &BeamModel, formulation: MassFormulation, m: &mut impl Target) -> Result<(), BeamError> {
     match formulation {
         MassFormulation::Consistent => {
             for e in 0..model.n_elements() {
-                scatter(&mut m, e, &element::consistent_mass(&model.element(e)));
+                scatter(m, e, &element::consistent_mass(&model.element(e)));
             }
             for p in &model.point_masses {
                 if let Some((e, xi)) = model.locate(p.y_m) {
                     let (w, f) = element::interpolation(xi, model.element(e).length_m);
                     let mut local = [[0.0; 6]; 6];
                     element::add_point_mass(&mut local, &w, &f, p.mass_kg, p.x_offset_m, p.pitch_inertia_kgm2);
-                    scatter(&mut m, e, &local);
+                    scatter(m, e, &local);
                 }
             }
         }
@@ -83,10 +103,10 @@ pub fn mass_matrix(model: &BeamModel, formulation: MassFormulation) -> Result<DM
             for lump in model.lumped_masses()? {
                 let (iw, ip) = (dof(lump.node, W), dof(lump.node, PHI));
                 let s = lump.mass_kg * lump.x_offset_m;
-                m[(iw, iw)] += lump.mass_kg;
-                m[(iw, ip)] -= s;
-                m[(ip, iw)] -= s;
-                m[(ip, ip)] += lump.pitch_inertia_kgm2 + s * lump.x_offset_m;
+                m.add(iw, iw, lump.mass_kg);
+                m.add(iw, ip, -s);
+                m.add(ip, iw, -s);
+                m.add(ip, ip, lump.pitch_inertia_kgm2 + s * lump.x_offset_m);
             }
             for p in &model.point_masses {
                 // Rigid offset (e aft, Δy outboard) from the nearest node:
@@ -97,14 +117,45 @@ pub fn mass_matrix(model: &BeamModel, formulation: MassFormulation) -> Result<DM
                 let a = [1.0, dy, -p.x_offset_m];
                 for r in 0..3 {
                     for c in 0..3 {
-                        m[(idx[r], idx[c])] += p.mass_kg * a[r] * a[c];
+                        m.add(idx[r], idx[c], p.mass_kg * a[r] * a[c]);
                     }
                 }
-                m[(idx[2], idx[2])] += p.pitch_inertia_kgm2;
+                m.add(idx[2], idx[2], p.pitch_inertia_kgm2);
             }
         }
     }
+    Ok(())
+}
+
+/// Global stiffness matrix (3n × 3n, dense), unconstrained. Errors for an invalid model. Dense
+/// storage grows as n²: the solvers use `flexibility.rs`, which needs no K.
+pub fn stiffness_matrix(model: &BeamModel) -> Result<DMatrix<f64>, BeamError> {
+    model.validate()?;
+    let n = DOF_PER_NODE * model.n_nodes();
+    let mut k = DMatrix::zeros(n, n);
+    assemble_stiffness(model, &mut k);
+    Ok(k)
+}
+
+/// Global mass matrix (3n × 3n, dense), unconstrained. Errors for an invalid model. Dense
+/// storage grows as n²: the solvers use [`free_mass_band`].
+pub fn mass_matrix(model: &BeamModel, formulation: MassFormulation) -> Result<DMatrix<f64>, BeamError> {
+    model.validate()?;
+    let n = DOF_PER_NODE * model.n_nodes();
+    let mut m = DMatrix::zeros(n, n);
+    assemble_mass(model, formulation, &mut m)?;
     Ok(m)
+}
+
+/// The free block (root clamped) of the mass matrix in band storage, half-bandwidth
+/// [`BANDWIDTH`]: the same entries as `free_block(&mass_matrix(model, formulation))`, summed in
+/// the same order, in O(n) memory.
+pub fn free_mass_band(model: &BeamModel, formulation: MassFormulation) -> Result<SymBand, BeamError> {
+    model.validate()?;
+    let n = DOF_PER_NODE * model.n_nodes();
+    let mut m = FreeBand(SymBand::zeros(n.saturating_sub(DOF_PER_NODE), BANDWIDTH));
+    assemble_mass(model, formulation, &mut m)?;
+    Ok(m.0)
 }
 
 /// The free (unclamped) block of a global matrix: rows and columns of the root node removed.

@@ -183,10 +183,16 @@ pub fn nodal_loads_from_diagrams(s_m: &[f64], m_nm: &[f64], t_nm: &[f64]) -> Bea
     let n = s_m.len();
     let mut p = vec![0.0; n];
     let mut tau = vec![0.0; n];
+    // moment at s_i+1 of the loads placed outboard of i+1, and their sum: the moment at s_i of
+    // the loads outboard of i+1 is then a_next + (s_i+1 − s_i) f_next (a shear–moment
+    // recurrence from the tip, linear in the stations)
+    let (mut a_next, mut f_next) = (0.0, 0.0);
     for i in (0..n.saturating_sub(1)).rev() {
-        // moment at i of the loads already placed outboard of i+1
-        let outboard: f64 = (i + 2..n).map(|j| p[j] * (s_m[j] - s_m[i])).sum();
-        p[i + 1] = (m_nm[i] - outboard) / (s_m[i + 1] - s_m[i]);
+        let ds = s_m[i + 1] - s_m[i];
+        let outboard = a_next + ds * f_next;
+        p[i + 1] = (m_nm[i] - outboard) / ds;
+        a_next = outboard + p[i + 1] * ds;
+        f_next += p[i + 1];
         tau[i + 1] = t_nm[i] - t_nm[i + 1];
     }
     // a load at the tip node itself (the tip's own V, T) is part of M and T inboard already

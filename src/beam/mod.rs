@@ -18,7 +18,11 @@
 //!   and consistent loads.
 //! * [`assembly`]: global matrices and the clamped-root reduction.
 //! * `static_solve`: deflection and twist under vertical loads and torques.
-//! * `modes`: natural frequencies and mode shapes, classified as bending or torsion.
+//! * [`band`]: symmetric band matrices (the mass matrix); `flexibility`: K⁻¹ f by statics and
+//!   curvature integration, and the strain energies: every solver is linear in the number of
+//!   stations.
+//! * `modes`: natural frequencies and mode shapes, classified as bending or torsion; the
+//!   lowest few by `subspace` (subspace iteration on the band matrices).
 //!
 //! ```
 //! use wingbox::beam::{solve_static, BeamLoads, UniformBeam};
@@ -34,15 +38,21 @@
 //! ```
 
 pub mod assembly;
+pub mod band;
 pub(crate) mod element;
+pub(crate) mod flexibility;
 pub(crate) mod from_aircraft;
 pub(crate) mod model;
 pub(crate) mod modes;
 pub(crate) mod static_solve;
+pub(crate) mod subspace;
 
 pub use assembly::MassFormulation;
 pub use model::{BeamModel, BeamPointMass, NodalMass, UniformBeam};
-pub use modes::{modal_analysis, ModalSolution, Mode, ModeKind};
+pub use modes::{
+    first_bending_and_torsion, lowest_modes, modal_analysis, ModalSolution, Mode, ModeKind, FIRST_SEARCH_MODES,
+    MAX_DENSE_NODES, MAX_SEARCHED_MODES,
+};
 pub use static_solve::{solve_static, BeamLoads, StaticSolution};
 
 /// Why a beam model cannot be built, solved or exported.
@@ -141,6 +151,14 @@ pub enum BeamError {
     Export {
         /// What went wrong.
         message: String,
+    },
+    /// The iterative eigen-solution did not converge.
+    #[error("beam: the lowest {modes} natural modes did not converge in {steps} subspace steps")]
+    NotConverged {
+        /// Modes asked for.
+        modes: usize,
+        /// Steps taken.
+        steps: usize,
     },
     /// The model has no mass, so it has no finite natural frequency.
     #[error("beam: the model has no mass on its free degrees of freedom, so it has no finite natural frequency")]

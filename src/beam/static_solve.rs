@@ -1,9 +1,12 @@
 //! Static deflection and twist of the clamped beam under vertical forces and torques:
-//! K u = f on the free DOFs, solved by Cholesky factorisation (K is symmetric positive definite
-//! once the root is clamped and EI, GJ > 0).
+//! K u = f on the free DOFs, solved without assembling K by the statics of the cantilever and
+//! the integration of its curvature and twist rate (`flexibility.rs`: equal to the Cholesky
+//! solution of K u = f in exact arithmetic, O(n) in the number of stations, and free of the
+//! n⁴ condition number of K).
 
 use super::assembly::{self, dof, PHI, W};
 use super::element;
+use super::flexibility;
 use super::model::BeamModel;
 use super::BeamError;
 use nalgebra::DVector;
@@ -107,12 +110,12 @@ pub fn load_vector(model: &BeamModel, loads: &BeamLoads) -> Result<DVector<f64>,
 pub fn solve_static(model: &BeamModel, loads: &BeamLoads) -> Result<StaticSolution, BeamError> {
     model.validate()?;
     let f = assembly::free_vector(&load_vector(model, loads)?);
-    let k = assembly::free_block(&assembly::stiffness_matrix(model)?);
-    let chol = nalgebra::Cholesky::new(k).ok_or(BeamError::Numerical { matrix: "stiffness" })?;
-    let u = chol.solve(&f);
+    let mut u = vec![0.0; f.len()];
+    flexibility::solve(model, f.as_slice(), &mut u);
     if u.iter().any(|x| !x.is_finite()) {
         return Err(BeamError::Numerical { matrix: "stiffness" });
     }
+    let u = DVector::from_vec(u);
     let n = model.n_nodes();
     let (w_m, slope_rad, twist_rad) = assembly::expand(&u, n);
     let tip_deflection_m = w_m[n - 1];

@@ -234,3 +234,80 @@ fn errors_for_no_mass_and_singular_stiffness() {
     });
     assert!(matches!(modal_analysis(&b, MassFormulation::Consistent), Err(BeamError::PointMassOutside { .. })));
 }
+
+/// The band solver (subspace iteration, what `wingbox size` uses) against the dense solution
+/// of every mode on the same models: a tapered, swept beam with an engine and a tip tank
+/// (`common::beam`), a uniform beam with its cg aft of the axis (coupled modes), both mass
+/// formulations. Two independent algorithms of one eigenproblem: frequencies within 1e-10,
+/// the same kinds, bending fractions within 1e-8, mode shapes within 1e-7 of the largest
+/// component.
+#[test]
+fn band_solver_equals_the_dense_solution() {
+    let mut offset = uniform(30, IP);
+    offset.x_cg_offset_m = vec![0.3; 31];
+    for (name, b) in [("tapered swept", crate::common::beam::tapered_swept(false)), ("cg offset", offset)] {
+        for mass in [MassFormulation::Consistent, MassFormulation::Lumped] {
+            let dense = modal_analysis(&b, mass).unwrap();
+            let band = wingbox::beam::lowest_modes(&b, mass, 8).unwrap();
+            assert_eq!(band.modes.len(), 8, "{name} {mass:?}");
+            for (d, s) in dense.modes.iter().zip(&band.modes) {
+                assert!(
+                    rel(s.omega_rad_s, d.omega_rad_s) < 1e-10,
+                    "{name} {mass:?}: {} vs {}",
+                    s.omega_rad_s,
+                    d.omega_rad_s
+                );
+                assert_eq!(s.kind, d.kind, "{name} {mass:?}");
+                assert!((s.bending_energy_fraction - d.bending_energy_fraction).abs() < 1e-8);
+                let scale = d.w_m.iter().chain(&d.twist_rad).fold(0.0_f64, |a, v| a.max(v.abs()));
+                for (x, y) in s.w_m.iter().zip(&d.w_m).chain(s.twist_rad.iter().zip(&d.twist_rad)) {
+                    assert!((x - y).abs() < 1e-7 * scale, "{name} {mass:?}: mode shape {x} vs {y}");
+                }
+            }
+        }
+    }
+}
+
+/// 10 000 elements (30 000 DOFs, a size the dense solution cannot hold: 7 GB): the band solver
+/// gives the uniform cantilever's first two bending frequencies (β₁L = 1.8751040687,
+/// β₂L = 4.6940911330, Blevins Table 8-1 to 10 digits) within 1e-9, and the first torsion
+/// frequency π/2 √(GJ/(I_p L²)) within the linear elements' discretisation error
+/// (kh)²/12 ≈ 2e-9 for k = π/(2L), h = L/10⁴ (consistent mass: from above).
+#[test]
+fn band_solver_on_ten_thousand_elements() {
+    let b = uniform(10_000, IP);
+    let s = wingbox::beam::first_bending_and_torsion(&b, MassFormulation::Consistent).unwrap();
+    let bending: Vec<_> = s.modes.iter().filter(|m| m.kind == ModeKind::Bending).collect();
+    assert!(rel(bending[0].omega_rad_s, bending_omega(1.875_104_068_7)) < 1e-9);
+    assert!(rel(bending[1].omega_rad_s, bending_omega(4.694_091_133_0)) < 1e-9);
+    let exact = PI / 2.0 * (GJ / (IP * L * L)).sqrt();
+    let t = s.first_torsion().unwrap().omega_rad_s;
+    assert!(t >= exact && rel(t, exact) < 5e-9, "{t} vs {exact}");
+}
+
+/// A torsion-stiff wing (GJ × 1000): torsion is about the 11th mode (ω_T = π/2 √(GJ/(I_p L²)) =
+/// 3 702 rad/s against bending (β_i L)² 3.85 rad/s, about ten bending modes below it), beyond
+/// the first 6 modes computed, so the search doubles the count; its frequency equals the dense
+/// solution's first torsion (1e-10). Without torsional inertia there is no torsion mode: the
+/// search stops at the modes that exist or the cap, and reports none.
+#[test]
+fn first_bending_and_torsion_searches_beyond_the_first_modes() {
+    let mut b = uniform(50, IP);
+    b.gj_nm2 = vec![GJ * 1e3; 51];
+    let dense = modal_analysis(&b, MassFormulation::Consistent).unwrap();
+    let position = dense.modes.iter().position(|m| m.kind == ModeKind::Torsion).unwrap();
+    assert!(position >= wingbox::beam::FIRST_SEARCH_MODES, "torsion is mode {position}");
+    let s = wingbox::beam::first_bending_and_torsion(&b, MassFormulation::Consistent).unwrap();
+    let (t_band, t_dense) = (s.first_torsion().unwrap().omega_rad_s, dense.first_torsion().unwrap().omega_rad_s);
+    assert!(rel(t_band, t_dense) < 1e-10, "{t_band} vs {t_dense}");
+    let s = wingbox::beam::first_bending_and_torsion(&uniform(50, 0.0), MassFormulation::Consistent).unwrap();
+    assert!(s.first_torsion().is_none());
+    assert!(rel(s.first_bending().unwrap().omega_rad_s, bending_omega(1.875104)) < 1e-6);
+}
+
+/// The dense solution refuses models beyond its size instead of allocating gigabytes.
+#[test]
+fn dense_solution_refuses_large_models() {
+    let e = modal_analysis(&uniform(1_500, IP), MassFormulation::Consistent).unwrap_err();
+    assert!(matches!(e, BeamError::BadParameter { name: "nodes", .. }), "{e}");
+}

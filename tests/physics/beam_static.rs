@@ -231,3 +231,24 @@ mod never_panics {
         }
     }
 }
+
+/// 100 000 elements: the deflection under a uniform load is still qL⁴/(8EI) at the tip and
+/// q y² (6L² − 4Ly + y²)/(24 EI) along the span, and the tip twist under a tip torque TL/GJ,
+/// within 1e-10 (the solver integrates curvatures; a Cholesky factor of the assembled K, whose
+/// condition number grows as n⁴, was 4·10⁻⁵ wrong already at 900 elements).
+#[test]
+fn hundred_thousand_elements_keep_every_digit() {
+    let b = beam(100_000);
+    let q = 3000.0;
+    let mut loads = BeamLoads { running_force_z_n_per_m: vec![q; b.n_nodes()], ..Default::default() };
+    loads.nodal_torque_nm = vec![0.0; b.n_nodes()];
+    loads.nodal_torque_nm[100_000] = 5e3;
+    let s = solve_static(&b, &loads).unwrap();
+    assert!(rel(s.tip_deflection_m, q * L.powi(4) / (8.0 * EI)) < 1e-10, "{}", s.tip_deflection_m);
+    assert!(rel(s.tip_twist_rad, 5e3 * L / GJ) < 1e-10, "{}", s.tip_twist_rad);
+    for i in (10_000..=100_000).step_by(10_000) {
+        let y = s.y_m[i];
+        let exact = q * y * y * (6.0 * L * L - 4.0 * L * y + y * y) / (24.0 * EI);
+        assert!(rel(s.w_m[i], exact) < 1e-10, "y = {y}: {} vs {exact}", s.w_m[i]);
+    }
+}
