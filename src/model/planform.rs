@@ -60,6 +60,10 @@ pub struct Station {
     pub design: DesignThickness,
     /// 1-based row of the Stations sheet it came from (0 for generated stations).
     pub source_row: usize,
+    /// The outboard side of a kink: a copy of the station before it (same y), whose section is
+    /// normal to the outboard segment of the axis while the one before is normal to the
+    /// inboard segment ([`split_kinks`]).
+    pub kink: bool,
 }
 
 /// Chordwise layout of the box: spar positions and reference axis, fractions of chord.
@@ -80,35 +84,73 @@ impl BoxLayout {
     }
 }
 
-/// The box cross-section at a station, derived from a [`Station`] and the [`BoxLayout`].
+/// The box cross-section at a station, normal to the swept reference axis, derived from a
+/// [`Station`], the [`BoxLayout`] and the sweep Λ of the axis there (docs/method.md §6.1): the
+/// spars cut the normal plane cos Λ closer together than on the streamwise chord, so the width,
+/// the enclosed area and the webs' levers are the streamwise ones × cos Λ; the depths are
+/// vertical and unchanged.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BoxSection {
-    /// Box width between spars b \[m\].
+    /// Box width between the spars normal to the axis, b⊥ = (rear_spar − front_spar)·c·cos Λ \[m\].
     pub width_m: f64,
+    /// Box width between the spars on the streamwise chord, b = (rear_spar − front_spar)·c \[m\].
+    pub chordwise_width_m: f64,
+    /// cos Λ of the reference axis [-].
+    pub cos_sweep: f64,
     /// Front spar depth h_f \[m\].
     pub h_front_m: f64,
     /// Rear spar depth h_r \[m\].
     pub h_rear_m: f64,
     /// Mean depth h = (h_f + h_r)/2 \[m\].
     pub depth_m: f64,
-    /// Enclosed area A = b·h used by Bredt–Batho \[m²\].
+    /// Enclosed area A⊥ = b⊥·h used by Bredt–Batho \[m²\].
     pub enclosed_area_m2: f64,
     /// Reference-axis x \[m\].
     pub x_ref_m: f64,
+    /// Lever of the front web about the reference axis in the normal section,
+    /// (x_ref − x_front)·cos Λ \[m\] (> 0 when the axis lies aft of the front spar).
+    pub front_lever_m: f64,
+    /// Lever of the rear web about the reference axis in the normal section,
+    /// (x_ref − x_rear)·cos Λ \[m\] (< 0 when the axis lies forward of the rear spar).
+    pub rear_lever_m: f64,
 }
 
 impl BoxSection {
-    /// The section of `station` for `layout`.
-    pub fn of(station: &Station, layout: &BoxLayout) -> BoxSection {
-        let width_m = layout.box_width_m(station.chord_m);
+    /// An unswept box of width `width_m` between spars of depths `h_front_m` and `h_rear_m`,
+    /// its reference axis at mid-box and at x = 0 (for examples and tests).
+    pub fn new(width_m: f64, h_front_m: f64, h_rear_m: f64) -> BoxSection {
+        let depth_m = 0.5 * (h_front_m + h_rear_m);
+        BoxSection {
+            width_m,
+            chordwise_width_m: width_m,
+            cos_sweep: 1.0,
+            h_front_m,
+            h_rear_m,
+            depth_m,
+            enclosed_area_m2: width_m * depth_m,
+            x_ref_m: 0.0,
+            front_lever_m: 0.5 * width_m,
+            rear_lever_m: -0.5 * width_m,
+        }
+    }
+
+    /// The section of `station` for `layout`, normal to a reference axis swept by `sweep_rad`.
+    pub fn of(station: &Station, layout: &BoxLayout, sweep_rad: f64) -> BoxSection {
+        let cos_sweep = sweep_rad.cos();
+        let chordwise_width_m = layout.box_width_m(station.chord_m);
+        let width_m = chordwise_width_m * cos_sweep;
         let depth_m = 0.5 * (station.h_front_m + station.h_rear_m);
         BoxSection {
             width_m,
+            chordwise_width_m,
+            cos_sweep,
             h_front_m: station.h_front_m,
             h_rear_m: station.h_rear_m,
             depth_m,
             enclosed_area_m2: width_m * depth_m,
             x_ref_m: station.x_le_m + layout.reference_axis_frac * station.chord_m,
+            front_lever_m: (layout.reference_axis_frac - layout.front_spar_frac) * station.chord_m * cos_sweep,
+            rear_lever_m: (layout.reference_axis_frac - layout.rear_spar_frac) * station.chord_m * cos_sweep,
         }
     }
 }
@@ -120,6 +162,70 @@ impl BoxSection {
 pub fn naca4_thickness_shape(x_c: f64) -> f64 {
     let x = x_c.clamp(0.0, 1.0);
     10.0 * (0.2969 * x.sqrt() - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1015 * x * x * x * x)
+}
+
+/// The sweep angle of the reference-axis segment from station `j` to `j + 1` \[rad\], aft
+/// positive; None for the zero-length segment between the two sides of a kink.
+fn segment_sweep_rad(st: &[Station], layout: &BoxLayout, j: usize) -> Option<f64> {
+    let x_ref = |i: usize| st[i].x_le_m + layout.reference_axis_frac * st[i].chord_m;
+    let dy = st[j + 1].y_m - st[j].y_m;
+    (dy > 0.0).then(|| (x_ref(j + 1) - x_ref(j)).atan2(dy))
+}
+
+/// Sweep angle Λ_i of the reference axis at each station \[rad\], aft sweep positive
+/// (docs/method.md §5.6).
+///
+/// The axis is the polyline through x_ref,i = x_le,i + reference_axis·c_i. At the root and the
+/// tip Λ is the angle of the one adjacent segment. At the two sides of a kink ([`split_kinks`])
+/// each side takes the angle of its own segment: the inboard station of the pair the inboard
+/// segment's, the outboard one the outboard segment's. At any other interior station (a change
+/// of sweep smaller than `kink_angle`) Λ is the mean of the two adjacent angles.
+pub fn sweep_angles_rad(st: &[Station], layout: &BoxLayout) -> Vec<f64> {
+    let n = st.len();
+    let seg = |j: usize| if j + 1 < n { segment_sweep_rad(st, layout, j) } else { None };
+    (0..n)
+        .map(|i| {
+            let inboard = i.checked_sub(1).and_then(seg);
+            let outboard = seg(i);
+            let kink_inboard_side = i + 1 < n && outboard.is_none();
+            let kink_outboard_side = i > 0 && inboard.is_none() && st[i].kink;
+            match (inboard, outboard) {
+                _ if kink_inboard_side => inboard.or_else(|| i.checked_sub(2).and_then(seg)).unwrap_or(0.0),
+                _ if kink_outboard_side => outboard.or_else(|| seg(i + 1)).unwrap_or(0.0),
+                (Some(a), Some(b)) => 0.5 * (a + b),
+                (Some(a), None) | (None, Some(a)) => a,
+                (None, None) => 0.0,
+            }
+        })
+        .collect()
+}
+
+/// The stations with every kink resolved into two sections at the same y: where the sweep of the
+/// reference axis changes by more than `kink_angle_rad` at an interior station, a copy marked
+/// [`Station::kink`] follows it. The station keeps the inboard segment's sweep and the copy takes
+/// the outboard one's ([`sweep_angles_rad`]), so the moment vector is resolved into bending and
+/// torsion on both sides instead of on the bisector, which would invent a torque of the order of
+/// M sin(ΔΛ/2) (docs/method.md §5.6).
+pub fn split_kinks(stations: Vec<Station>, layout: &BoxLayout, kink_angle_rad: f64) -> Vec<Station> {
+    let n = stations.len();
+    let kinked: Vec<bool> = (0..n)
+        .map(|i| {
+            let (Some(a), Some(b)) = (
+                i.checked_sub(1).and_then(|j| segment_sweep_rad(&stations, layout, j)),
+                (i + 1 < n).then(|| segment_sweep_rad(&stations, layout, i)).flatten(),
+            ) else {
+                return false;
+            };
+            !stations[i].kink && (a - b).abs() > kink_angle_rad
+        })
+        .collect();
+    let mut out = Vec::with_capacity(n + kinked.iter().filter(|k| **k).count());
+    for (st, k) in stations.into_iter().zip(kinked) {
+        let copy = k.then(|| Station { kink: true, ..st.clone() });
+        out.push(st);
+        out.extend(copy);
+    }
+    out
 }
 
 /// Linear interpolation of a station quantity at `y` (clamped to the station range).

@@ -454,7 +454,10 @@ fn station_values(
             );
         }
         if let Some(p) = prev {
-            if !(st.y_m > p.y_m) {
+            let kink_pair = st.kink && st.y_m == p.y_m;
+            if kink_pair {
+                // the outboard side of a kink: same y as the station before (model/planform.rs)
+            } else if !(st.y_m > p.y_m) {
                 f.error(at(), format!("stations must increase strictly in y: {} m follows {} m", st.y_m, p.y_m));
             } else if st.y_m - p.y_m < MIN_LENGTH_M {
                 f.error(
@@ -486,7 +489,8 @@ fn station_values(
 /// against the chord, and a plausible cl.
 fn station_box(ac: &Aircraft, o: &Origin, f: &mut Findings, st: &crate::model::Station, deep: &mut DeepSpars) {
     let at = || o.station_row(st.source_row);
-    let sec = crate::model::BoxSection::of(st, &ac.layout);
+    // unswept: the divisors the sizing uses are this or (× cos Λ) their normal-section value
+    let sec = crate::model::BoxSection::of(st, &ac.layout, 0.0);
     for (what, key, v) in [
         ("front spar depth h_front", "h_front", sec.h_front_m),
         ("rear spar depth h_rear", "h_rear", sec.h_rear_m),

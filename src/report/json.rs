@@ -269,12 +269,15 @@ pub struct StationDoc {
     y: Num,
     chord: Num,
     box_width: Num,
+    box_width_normal: Num,
     h_front: Num,
     h_rear: Num,
     depth: Num,
     x_le: Num,
     x_ref: Num,
     sweep: Num,
+    /// The outboard section of a kink (same y as the station before it).
+    kink: bool,
 }
 
 /// One load case.
@@ -723,13 +726,15 @@ impl<'a> StandardDocument<'a> {
             .map(|((st, sec), sw)| StationDoc {
                 y: Num(st.y_m),
                 chord: Num(st.chord_m),
-                box_width: Num(sec.width_m),
+                box_width: Num(sec.chordwise_width_m),
+                box_width_normal: Num(sec.width_m),
                 h_front: Num(sec.h_front_m),
                 h_rear: Num(sec.h_rear_m),
                 depth: Num(sec.depth_m),
                 x_le: Num(st.x_le_m),
                 x_ref: Num(sec.x_ref_m),
                 sweep: Num(*sw),
+                kink: st.kink,
             })
             .collect();
         let loads = r

@@ -1,0 +1,125 @@
+//! The box mechanics of method standard (docs/method.md §5–§8) against closed forms: the
+//! section normal to a swept axis, kinks, the side of body, the closed-cell web flows, ribs,
+//! tension-field webs and spar caps.
+
+use wingbox::analysis::{size, SizeOptions, SizingRun, StandardRun};
+use wingbox::model::example::rectangular_wing;
+use wingbox::model::{Aircraft, GustMethod};
+
+/// The standard run of `ac` (Pratt gusts only: the tuned gust adds nothing here).
+fn run(ac: &Aircraft) -> StandardRun {
+    let mut ac = ac.clone();
+    ac.gust_method = GustMethod::Pratt;
+    match size(&ac, &SizeOptions { skip_structure: true, ..SizeOptions::default() }).expect("size") {
+        SizingRun::Standard(r) => *r,
+        SizingRun::Thesis(_) => unreachable!("method standard"),
+    }
+}
+
+/// The rectangular example wing (b/2 = 10 m, c = 2 m, box 0.2–0.65 c, h = 0.24 m) with its
+/// leading edge swept by `sweep_deg`: x_le = y tan Λ, so every station has the sweep Λ.
+fn swept(sweep_deg: f64) -> Aircraft {
+    let mut ac = rectangular_wing(11);
+    let t = sweep_deg.to_radians().tan();
+    for st in ac.stations.iter_mut() {
+        st.x_le_m = st.y_m * t;
+    }
+    ac
+}
+
+#[test]
+fn a_swept_box_is_sized_on_its_normal_section() {
+    // Normal to an axis swept by Λ the spars are b cos Λ apart: N = M/(b cos Λ · h), the cell
+    // area is b cos Λ · h, and per unit span the covers weigh ρ t b and the webs ρ t h/cos Λ
+    // (the box integrated along its axis; docs/method.md §6.1, §8.1).
+    for sweep_deg in [0.0f64, 15.0, 30.0] {
+        let ac = swept(sweep_deg);
+        let r = run(&ac);
+        let sz = &r.result.sizing;
+        let cos = sweep_deg.to_radians().cos();
+        let (b, h) = (0.45 * 2.0, 0.24);
+        for (s, sec) in sz.sections.iter().enumerate() {
+            assert!((r.result.loads.sweep_rad[s] - sweep_deg.to_radians()).abs() < 1e-12);
+            assert!((sec.width_m - b * cos).abs() < 1e-12 && (sec.chordwise_width_m - b).abs() < 1e-12);
+            assert!((sec.enclosed_area_m2 - b * cos * h).abs() < 1e-12);
+            let m_max = r.result.loads.envelope.m.max[s].max(0.0);
+            let n = sz.loads.upper[s].compression_npm;
+            assert!((n - m_max / (b * cos * h)).abs() <= 1e-12 * n.max(1.0), "station {s}: N {n}");
+            let (m, t) = (&sz.mass.per_span[s], sz.sized.thickness()[s]);
+            let rho = ac.materials.skin.density_kg_m3;
+            assert!((m.upper_skin - rho * t.skin_upper_m * b).abs() <= 1e-12 * m.upper_skin.max(1e-9));
+            let webs = ac.materials.spar.density_kg_m3 * (t.web_front_m + t.web_rear_m) * h / cos;
+            assert!((m.webs - webs).abs() <= 1e-12 * webs, "station {s}: webs {} vs {webs}", m.webs);
+        }
+    }
+}
+
+#[test]
+fn sweep_raises_the_cover_load_by_one_over_cos() {
+    // At the root of the same wing swept 30°, M is the unswept M_x resolved, M = M_x cos Λ −
+    // M_y sin Λ, and N = M/(b cos Λ h): against the streamwise section of the old method,
+    // N is 1/cos 30° = 1.1547 × larger for the same M.
+    let r = run(&swept(30.0));
+    let m = r.result.loads.envelope.m.max[0];
+    let n = r.result.sizing.loads.upper[0].compression_npm;
+    let streamwise = m / (0.9 * 0.24);
+    assert!((n / streamwise - 1.0 / 30f64.to_radians().cos()).abs() < 1e-12, "{}", n / streamwise);
+}
+
+/// The rectangular example wing unswept inboard of y = 4 m and swept 25° outboard (x_le =
+/// (y − 4) tan 25°), with the kink at y = 4 m resolved into two sections.
+fn kinked() -> Aircraft {
+    let mut ac = rectangular_wing(11);
+    let t = 25f64.to_radians().tan();
+    for st in ac.stations.iter_mut() {
+        st.x_le_m = (st.y_m - 4.0).max(0.0) * t;
+    }
+    ac.stations = wingbox::model::split_kinks(ac.stations, &ac.layout, ac.kink_angle_rad);
+    ac
+}
+
+#[test]
+fn a_kink_is_resolved_on_both_of_its_segments() {
+    let ac = kinked();
+    // 11 stations 1 m apart and the outboard side of the kink at y = 4 m
+    assert_eq!(ac.stations.len(), 12);
+    assert!(ac.stations[5].kink && ac.stations[4].y_m == ac.stations[5].y_m && !ac.stations[4].kink);
+    let r = run(&ac);
+    let l = &r.result.loads;
+    // the inboard side takes the inboard segment's sweep (0°), the outboard side the outboard
+    // one's (25°), not the bisector 12.5°
+    assert!(l.sweep_rad[4].abs() < 1e-12 && (l.sweep_rad[5] - 25f64.to_radians()).abs() < 1e-12);
+    let (cos, sin) = (25f64.to_radians().cos(), 25f64.to_radians().sin());
+    for (c, cl) in l.cases.iter().enumerate() {
+        // inboard side (unswept): M = M_x, T = M_y of the moment vector at the kink; outboard:
+        // the same vector resolved on the 25° axis, M = M_x cos Λ − M_y sin Λ, T = M_x sin Λ + M_y cos Λ
+        let (mx, my) = (cl.m_nm[4], cl.t_nm[4]);
+        let (m5, t5) = (mx * cos - my * sin, mx * sin + my * cos);
+        let tol = 1e-9 * mx.abs().max(my.abs()).max(1.0);
+        assert!((cl.m_nm[5] - m5).abs() < tol && (cl.t_nm[5] - t5).abs() < tol, "case {c}");
+        // the shear is the same on both sides, and the vector's length too
+        assert_eq!(cl.v_n[4], cl.v_n[5]);
+        assert!(((mx * mx + my * my).sqrt() - cl.m_nm[5].hypot(cl.t_nm[5])).abs() < tol);
+    }
+    // the box between the two sides has no length: no mass, and both sides are sized
+    let sz = &r.result.sizing;
+    assert_eq!(sz.sections[5].width_m, 0.9 * cos);
+    let y: Vec<f64> = ac.stations.iter().map(|s| s.y_m).collect();
+    assert_eq!(y[5] - y[4], 0.0);
+    assert!(sz.sized.skin_upper[5].thickness_m > 0.0 && sz.sized.web_front[5].thickness_m > 0.0);
+}
+
+#[test]
+fn a_bisected_kink_would_invent_a_torque() {
+    // On the unswept inboard box the torque just inboard of the kink is the M_y of the
+    // outboard loads; the old bisector (12.5°) gave T = M_x sin 12.5° + M_y cos 12.5° there,
+    // a torque of about M_x·0.216 that no load produces.
+    let ac = kinked();
+    let r = run(&ac);
+    let cl = &r.result.loads.cases[0];
+    let (mx, my) = (cl.m_nm[4], cl.t_nm[4]);
+    let bisector = mx * 12.5f64.to_radians().sin() + my * 12.5f64.to_radians().cos();
+    // the invented torque M_x sin 12.5° + M_y (cos 12.5° − 1): sin 12.5° = 0.2164, and here
+    // M_y ≈ −0.35 M_x (the swept panel's lift acts aft of the inboard axis), so over 0.2 |M_x|
+    assert!((bisector - my).abs() > 0.2 * mx.abs(), "{bisector} vs {my}");
+}
