@@ -12,10 +12,36 @@ use crate::model::{Aircraft, LoadCase};
 /// Settings of the iteration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct IterationSettings {
-    /// Converged when |m_sized − m_used|/m_sized is below this (default 1e-4).
+    /// Converged when |m_sized − m_used|/m_sized is at most this (default 1e-4); finite and
+    /// in (0, 1].
     pub tolerance: f64,
-    /// At most this many sizings (default 30).
+    /// At most this many sizings (default 30), 1 … [`MAX_ITERATIONS`].
     pub max_iterations: usize,
+}
+
+/// The most sizings an iteration may take.
+pub const MAX_ITERATIONS: usize = 1_000;
+
+impl IterationSettings {
+    /// Refuse a tolerance that is not a finite number in (0, 1] (0 or NaN would never stop, a
+    /// negative one never converge) and a number of sizings outside 1 … [`MAX_ITERATIONS`];
+    /// the message names the command-line option.
+    pub fn check(&self) -> Result<()> {
+        if !(self.tolerance > 0.0 && self.tolerance <= 1.0) {
+            return Err(crate::error::Error::Usage(format!(
+                "--tolerance {}: the relative wing-mass change at which the iteration stops must be a finite number \
+                 in (0, 1], e.g. 1e-4",
+                self.tolerance
+            )));
+        }
+        if !(1..=MAX_ITERATIONS).contains(&self.max_iterations) {
+            return Err(crate::error::Error::Usage(format!(
+                "--max-iterations {}: the number of sizings must be between 1 and {MAX_ITERATIONS}",
+                self.max_iterations
+            )));
+        }
+        Ok(())
+    }
 }
 
 impl Default for IterationSettings {
@@ -68,13 +94,16 @@ fn wing_mass_kg(ac: &Aircraft, m: &[f64]) -> f64 {
     2.0 * crate::sizing::mass::integrate_trapezoid(&y, |i| m[i])
 }
 
-/// Iterate sizing and loads on `ac` for `cases` until the wing mass settles.
+/// Iterate sizing and loads on `ac` for `cases` until the wing mass settles: |change| ≤
+/// tolerance (so an exactly repeated mass stops at once), at most `max_iterations` sizings.
+/// Errors for settings that [`IterationSettings::check`] refuses.
 pub fn iterate(ac: &Aircraft, cases: &[LoadCase], settings: IterationSettings) -> Result<Iterated> {
+    settings.check()?;
     let mut current = ac.clone();
     let mut history = Vec::new();
     let mut converged = false;
     let mut result = standard::run(&current, cases.to_vec())?;
-    for k in 1..=settings.max_iterations.max(1) {
+    for k in 1..=settings.max_iterations {
         let used: Vec<f64> = current.stations.iter().map(|s| s.mass_kg_per_m).collect();
         let sized = sized_running_mass(&current, &result);
         let (m_used, m_sized) = (wing_mass_kg(&current, &used), wing_mass_kg(&current, &sized));
@@ -85,11 +114,11 @@ pub fn iterate(ac: &Aircraft, cases: &[LoadCase], settings: IterationSettings) -
             wing_mass_sized_kg: m_sized,
             relative_change: change,
         });
-        if change.abs() < settings.tolerance {
+        if change.abs() <= settings.tolerance {
             converged = true;
             break;
         }
-        if k == settings.max_iterations.max(1) {
+        if k == settings.max_iterations {
             break;
         }
         for (st, m) in current.stations.iter_mut().zip(&sized) {

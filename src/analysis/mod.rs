@@ -118,8 +118,26 @@ impl SizingRun {
     }
 }
 
+/// A bound on the number of load cases of a run, checked once the cases are known and before
+/// any load is computed (the rows an output sheet holds, the size of a JSON document), with the
+/// reason shown in the refusal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseLimit {
+    /// The most load cases allowed.
+    pub max_cases: usize,
+    /// Why, e.g. "the Loads sheet of the workbook holds at most 1 048 575 rows (Excel)".
+    pub reason: String,
+}
+
 /// Size the wing box of `ac` with the method and cases of `opts` (else of the aircraft).
 pub fn size(ac: &Aircraft, opts: &SizeOptions) -> Result<SizingRun> {
+    size_within(ac, opts, None)
+}
+
+/// [`size`], refusing a run of more load cases than `limit` allows before computing any load:
+/// the error names the cases (generated from how many mass cases and altitudes, explicit), the
+/// stations and the reason.
+pub fn size_within(ac: &Aircraft, opts: &SizeOptions, limit: Option<&CaseLimit>) -> Result<SizingRun> {
     let mut ac = ac.clone();
     if let Some(m) = opts.method {
         ac.method = m;
@@ -129,8 +147,28 @@ pub fn size(ac: &Aircraft, opts: &SizeOptions) -> Result<SizingRun> {
     }
     match ac.method {
         MethodKind::BarunaThesis => size_thesis(ac, opts).map(|r| SizingRun::Thesis(Box::new(r))),
-        MethodKind::Standard => size_standard(ac, opts).map(|r| SizingRun::Standard(Box::new(r))),
+        MethodKind::Standard => size_standard(ac, opts, limit).map(|r| SizingRun::Standard(Box::new(r))),
     }
+}
+
+/// Refuse more cases than `limit` allows, naming where they come from.
+fn check_case_limit(ac: &Aircraft, cases: &[crate::model::LoadCase], limit: &CaseLimit) -> Result<()> {
+    if cases.len() <= limit.max_cases {
+        return Ok(());
+    }
+    let explicit = cases.iter().filter(|c| c.kind == crate::model::CaseKind::Explicit).count();
+    let generated = cases.len() - explicit;
+    Err(Error::Model(format!(
+        "{}: {} load cases ({generated} generated from {} mass cases × {} altitudes, {explicit} explicit) on {} \
+         stations: {}, so at most {} cases; use fewer mass cases, altitudes or stations",
+        ac.origin.file,
+        cases.len(),
+        ac.mass_cases.len(),
+        ac.altitudes_m.len().max(1),
+        ac.stations.len(),
+        limit.reason,
+        limit.max_cases
+    )))
 }
 
 /// The comparison rows of an aircraft with the thesis sheet's inputs.
@@ -157,12 +195,18 @@ fn size_thesis(ac: Aircraft, opts: &SizeOptions) -> Result<ThesisRun> {
 }
 
 /// Method `standard`: envelope, cases, loads, sizing (iterated when asked), structure.
-fn size_standard(mut ac: Aircraft, opts: &SizeOptions) -> Result<StandardRun> {
+fn size_standard(mut ac: Aircraft, opts: &SizeOptions, limit: Option<&CaseLimit>) -> Result<StandardRun> {
     if opts.quirks.is_some() {
         return Err(Error::Usage("quirk switches apply to method baruna-thesis only".into()));
     }
+    if let Some(settings) = &opts.iterate {
+        settings.check()?;
+    }
     let comparison = comparison_of(&ac)?;
     let (envelope, cases) = load_cases(&ac)?;
+    if let Some(limit) = limit {
+        check_case_limit(&ac, &cases, limit)?;
+    }
     let (mut result, iteration) = match opts.iterate {
         Some(settings) => {
             let it = iterate::iterate(&ac, &cases, settings)?;

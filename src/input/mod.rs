@@ -29,6 +29,9 @@ pub struct InputBundle {
     pub aircraft: Aircraft,
     /// The sheets as read.
     pub sheets: SheetSet,
+    /// The files its cells name (aero file, airfoils), as resolved: inputs too, which no
+    /// output may replace.
+    pub named_files: Vec<std::path::PathBuf>,
 }
 
 /// Read and check an aircraft workbook or CSV folder: the sheets, the model built cell by
@@ -37,8 +40,10 @@ pub struct InputBundle {
 /// (`analysis::checked_envelope`).
 pub fn read_input(path: &Path) -> Result<InputBundle, Error> {
     let sheets = sheets::read_sheets(path)?;
-    let aircraft = model_from_sheets(&sheets, &aircraft::file_stem(path), &aircraft::base_dir(path))?;
-    Ok(InputBundle { aircraft, sheets })
+    let base_dir = aircraft::base_dir(path);
+    let aircraft = model_from_sheets(&sheets, &aircraft::file_stem(path), &base_dir)?;
+    let named_files = named_files(&sheets, &base_dir);
+    Ok(InputBundle { aircraft, sheets, named_files })
 }
 
 /// Read and check the aircraft of a workbook or CSV folder ([`read_input`] without the sheets).
@@ -58,6 +63,31 @@ pub fn model_from_sheets(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Resu
     aircraft.legacy = legacy::read_legacy(sheets)?.map(std::sync::Arc::new);
     aircraft.origin = crate::model::Provenance(std::sync::Arc::new(origin));
     Ok(aircraft)
+}
+
+/// The files the cells of `sheets` name, resolved against `base_dir` as the builder reads them:
+/// the Aircraft parameters `aero_file` and `airfoil` and the Stations column `airfoil`
+/// (docs/design.md §4), each once.
+pub fn named_files(sheets: &SheetSet, base_dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut names: Vec<String> = Vec::new();
+    if let Ok(Some(t)) = sheets.table("Aircraft") {
+        if let Ok(p) = parameters::Parameters::from_table(&t, &parameters::aircraft_parameters()) {
+            names.extend(["aero_file", "airfoil"].iter().filter_map(|k| p.text(k)));
+        }
+    }
+    if let Ok(Some(t)) = sheets.table("Stations") {
+        if let Some(col) = t.find("airfoil") {
+            names.extend(t.rows.iter().filter_map(|r| r.cells.get(col).and_then(table::Cell::as_text)));
+        }
+    }
+    let mut files: Vec<std::path::PathBuf> = Vec::new();
+    for n in names {
+        let p = base_dir.join(n);
+        if !files.contains(&p) {
+            files.push(p);
+        }
+    }
+    files
 }
 
 /// Where the model's values came from, for the locations of model-level errors.

@@ -61,6 +61,7 @@ pub fn gust_svg(studies: &[GustStudy]) -> Result<String, GustSvgError> {
         }
         root.present().map_err(draw_error)?;
     }
+    crate::report::output_plan::mark_svg(&mut svg);
     Ok(svg)
 }
 

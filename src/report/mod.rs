@@ -1,6 +1,7 @@
 //! Outputs: the annotated workbook, JSON, terminal summary and SVG plots.
 
 pub mod beam_export;
+pub mod capacity;
 pub(crate) mod charts;
 pub mod diff;
 pub mod files;
@@ -9,6 +10,7 @@ pub mod gust_svg;
 pub mod input_workbook;
 pub mod json;
 pub(crate) mod method_sheet;
+pub mod output_plan;
 pub mod sheet;
 pub(crate) mod sizing_sheet;
 pub(crate) mod stiffness_sheet;

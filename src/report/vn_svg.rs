@@ -50,6 +50,7 @@ pub fn vn_svg(diagram: &VnDiagram) -> Result<String, VnSvgError> {
         draw_diagram(&root, diagram).map_err(draw_error)?;
         root.present().map_err(draw_error)?;
     }
+    crate::report::output_plan::mark_svg(&mut svg);
     Ok(svg)
 }
 

@@ -43,15 +43,17 @@ fn temp_files(dir: &Path) -> Vec<String> {
 #[test]
 fn output_to_a_folder_is_an_error_without_temp_files() {
     let ws = workspace();
-    std::fs::create_dir(ws.path().join("out")).unwrap();
-    let (code, text) = wingbox(&["size", "baruna.xlsx", "-o", "out", "--quiet"], ws.path());
+    std::fs::create_dir(ws.path().join("out.xlsx")).unwrap();
+    std::fs::create_dir(ws.path().join("out.json")).unwrap();
+    let (code, text) = wingbox(&["size", "baruna.xlsx", "-o", "out.xlsx", "--quiet"], ws.path());
     assert_eq!(code, 1, "{text}");
-    assert!(text.contains("error: out: cannot write output: is a folder; give a file name"), "{text}");
-    assert!(temp_files(ws.path()).is_empty() && temp_files(&ws.path().join("out")).is_empty());
-    let (code, text) = wingbox(&["size", "baruna.xlsx", "-o", "ok.xlsx", "--json", "out", "--quiet"], ws.path());
+    assert!(text.contains("error: out.xlsx: cannot write output: is a folder; give a file name"), "{text}");
+    assert!(temp_files(ws.path()).is_empty() && temp_files(&ws.path().join("out.xlsx")).is_empty());
+    let (code, text) = wingbox(&["size", "baruna.xlsx", "-o", "ok.xlsx", "--json", "out.json", "--quiet"], ws.path());
     assert_eq!(code, 1, "{text}");
-    assert!(text.contains("out: cannot write output: is a folder"), "{text}");
+    assert!(text.contains("out.json: cannot write output: is a folder"), "{text}");
     assert!(temp_files(ws.path()).is_empty());
+    assert!(!ws.path().join("ok.xlsx").exists(), "refused before anything is written");
 }
 
 #[test]
@@ -130,26 +132,39 @@ fn read_only_mode_folder_is_an_error_without_temp_files(ws: &Path, ro: &Path) {
     std::fs::set_permissions(ro, std::fs::Permissions::from_mode(0o755)).unwrap();
 }
 
-/// As root: the folder immutable, and an immutable output that the rename cannot replace.
+/// As root: the folder immutable, and immutable outputs that the rename cannot replace
+/// (`--force`, since they are not wingbox outputs): the error names the output, nothing of the
+/// run is left (no temporary file, and the workbook of `-o ok.xlsx` is not kept when the JSON
+/// cannot be written).
 #[cfg(target_os = "linux")]
 fn immutable_folder_and_output_are_errors_without_temp_files(ws: &Path, ro: &Path) {
-    let kept = ws.join("kept.xlsx");
-    std::fs::write(&kept, b"old").unwrap();
-    let _immutable = Immutable::set(&[ro.to_path_buf(), kept.clone()]);
+    let kept: Vec<std::path::PathBuf> = ["kept.xlsx", "kept.json", "kept.svg"].iter().map(|n| ws.join(n)).collect();
+    for k in &kept {
+        std::fs::write(k, b"old").unwrap();
+    }
+    let mut frozen = kept.clone();
+    frozen.push(ro.to_path_buf());
+    let _immutable = Immutable::set(&frozen);
     let (code, text) = wingbox(&["size", "baruna.xlsx", "-o", "ro/out.xlsx", "--quiet"], ws);
     assert_eq!(code, 1, "{text}");
     assert!(text.contains("error: ro/out.xlsx: cannot write output: Operation not permitted"), "{text}");
     assert_eq!(std::fs::read_dir(ro).unwrap().count(), 0, "nothing was written into ro/");
-    for args in [
-        vec!["size", "baruna.xlsx", "-o", "kept.xlsx", "--quiet"],
-        vec!["size", "baruna.xlsx", "-o", "ok.xlsx", "--json", "kept.xlsx", "--quiet"],
-        vec!["vn", "baruna.xlsx", "-o", "kept.xlsx"],
+    for (args, name) in [
+        (vec!["size", "baruna.xlsx", "-o", "kept.xlsx", "--quiet", "--force"], "kept.xlsx"),
+        (vec!["size", "baruna.xlsx", "-o", "ok.xlsx", "--json", "kept.json", "--quiet", "--force"], "kept.json"),
+        (vec!["vn", "baruna.xlsx", "-o", "kept.svg", "--force"], "kept.svg"),
     ] {
         let (code, text) = wingbox(&args, ws);
         assert_eq!(code, 1, "{args:?}: {text}");
-        assert!(text.contains("error: kept.xlsx: cannot write output: Operation not permitted"), "{args:?}: {text}");
+        assert!(
+            text.contains(&format!("error: {name}: cannot write output: Operation not permitted")),
+            "{args:?}: {text}"
+        );
         assert!(temp_files(ws).is_empty(), "{args:?} left {:?}", temp_files(ws));
-        assert_eq!(std::fs::read(&kept).unwrap(), b"old", "{args:?}");
+        assert!(!ws.join("ok.xlsx").exists(), "{args:?}: all or nothing");
+        for k in &kept {
+            assert_eq!(std::fs::read(k).unwrap(), b"old", "{args:?}");
+        }
     }
 }
 
@@ -159,9 +174,9 @@ fn outputs_never_replace_an_input() {
     let before = tree_hash(&ws.path().join("baruna.xlsx"));
     for args in [
         vec!["size", "baruna.xlsx", "-o", "baruna.xlsx", "--quiet"],
-        vec!["size", "baruna.xlsx", "-o", "./baruna.xlsx", "--quiet"],
+        vec!["size", "baruna.xlsx", "-o", "./baruna.xlsx", "--quiet", "--force"],
         vec!["size", "baruna.xlsx", "-o", "ok.xlsx", "--json", "baruna.xlsx", "--quiet"],
-        vec!["vn", "baruna.xlsx", "-o", "baruna.xlsx"],
+        vec!["vn", "baruna.xlsx", "-o", "baruna.xlsx", "--force"],
     ] {
         let (code, text) = wingbox(&args, ws.path());
         assert_eq!(code, 1, "{args:?}: {text}");

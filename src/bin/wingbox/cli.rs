@@ -13,6 +13,40 @@ pub struct Cli {
     pub command: Command,
 }
 
+/// `--tolerance`: a finite number in (0, 1] (the iteration stops when the relative wing-mass
+/// change is at most it: 0 or NaN would never stop).
+fn tolerance(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v > 0.0 && v <= 1.0 => Ok(v),
+        _ => Err("expected a finite number in (0, 1], e.g. 1e-4".into()),
+    }
+}
+
+/// `--max-iterations`: 1 … 1 000 sizings.
+fn max_iterations(text: &str) -> Result<usize, String> {
+    let most = wingbox::analysis::iterate::MAX_ITERATIONS;
+    match text.trim().parse::<usize>() {
+        Ok(v) if (1..=most).contains(&v) => Ok(v),
+        _ => Err(format!("expected a whole number of sizings from 1 to {most}")),
+    }
+}
+
+/// `--threads`: 1 … 1 024 worker threads.
+fn threads(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(v) if (1..=1024).contains(&v) => Ok(v),
+        _ => Err("expected a whole number of threads from 1 to 1024 (leave it out for every core)".into()),
+    }
+}
+
+/// `--rel-tol`, `--abs-tol`: a finite number ≥ 0.
+fn tolerance_or_zero(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err("expected a finite number ≥ 0".into()),
+    }
+}
+
 /// Sizing method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum MethodArg {
@@ -73,12 +107,19 @@ pub enum Command {
         /// (× mass factors) plus the Stations `nonstructural_mass`, until it settles.
         #[arg(long)]
         iterate: bool,
-        /// Relative wing-mass change at which the iteration stops.
-        #[arg(long, default_value_t = 1e-4)]
+        /// Relative wing-mass change at which the iteration stops, in (0, 1].
+        #[arg(long, default_value_t = 1e-4, value_parser = tolerance)]
         tolerance: f64,
-        /// Largest number of sizings of the iteration.
-        #[arg(long, default_value_t = 30)]
+        /// Largest number of sizings of the iteration (1 to 1000).
+        #[arg(long, default_value_t = 30, value_parser = max_iterations)]
         max_iterations: usize,
+        /// Do not write the workbook (e.g. with --json only, when the Loads sheet would exceed
+        /// Excel's rows).
+        #[arg(long, conflicts_with = "output")]
+        no_workbook: bool,
+        /// Replace existing files that are not outputs of wingbox (never an input).
+        #[arg(long)]
+        force: bool,
     },
     /// Size the full factorial of varied Aircraft parameters, one row per variant (CSV or xlsx).
     ///
@@ -95,8 +136,8 @@ pub enum Command {
         /// Output .csv (streamed) or .xlsx (at most 10⁶ rows, with a chart) (default outputs/<stem>-sweep.csv).
         #[arg(short = 'o', long = "output")]
         output: Option<PathBuf>,
-        /// Worker threads (default: every core).
-        #[arg(long, value_name = "N")]
+        /// Worker threads, 1 to 1024 (default: every core).
+        #[arg(long, value_name = "N", value_parser = threads)]
         threads: Option<usize>,
         /// Size only variants K, K+N, K+2N, … (0-based), e.g. for cluster array jobs.
         #[arg(long, value_name = "K/N")]
@@ -104,11 +145,11 @@ pub enum Command {
         /// Iterate loads and wing mass for every variant, as `wingbox size --iterate`.
         #[arg(long)]
         iterate: bool,
-        /// Relative wing-mass change at which the iteration stops (with --iterate).
-        #[arg(long, default_value_t = 1e-4, requires = "iterate")]
+        /// Relative wing-mass change at which the iteration stops, in (0, 1] (with --iterate).
+        #[arg(long, default_value_t = 1e-4, requires = "iterate", value_parser = tolerance)]
         tolerance: f64,
-        /// Largest number of sizings of the iteration (with --iterate).
-        #[arg(long, default_value_t = 30, requires = "iterate")]
+        /// Largest number of sizings of the iteration, 1 to 1000 (with --iterate).
+        #[arg(long, default_value_t = 30, requires = "iterate", value_parser = max_iterations)]
         max_iterations: usize,
         /// Join the CSV files of the shards of one sweep in variant order (with -o OUT.csv).
         #[arg(long, num_args = 1.., value_name = "CSV", conflicts_with_all = ["input", "vary", "shard", "threads", "iterate"])]
@@ -116,6 +157,9 @@ pub enum Command {
         /// No progress bar and no summary.
         #[arg(short, long)]
         quiet: bool,
+        /// Replace an existing file that is not an output of wingbox (never an input).
+        #[arg(long)]
+        force: bool,
     },
     /// Read and check an input without sizing.
     Validate {
@@ -129,6 +173,9 @@ pub enum Command {
         /// SVG file (default outputs/<stem>-vn.svg).
         #[arg(short = 'o', long = "output")]
         output: Option<PathBuf>,
+        /// Replace an existing file that is not an output of wingbox (never an input).
+        #[arg(long)]
+        force: bool,
     },
     /// Tune the 14 CFR 25.341(a) discrete gust: print Δn against the gust gradient H at VC and VD
     /// per mass case and altitude, and write Δn(H) and Δn(t) as SVG.
@@ -138,13 +185,19 @@ pub enum Command {
         /// SVG file (default outputs/<stem>-gust.svg).
         #[arg(short = 'o', long = "output")]
         output: Option<PathBuf>,
+        /// Replace an existing file that is not an output of wingbox (never an input).
+        #[arg(long)]
+        force: bool,
     },
     /// Write a folder of CSV sheets (Aircraft.csv, Stations.csv, …) as one input workbook.
     Convert {
         /// Folder of CSV files named after the sheets.
         input: PathBuf,
-        /// Workbook to write.
+        /// Workbook to write (.xlsx).
         output: PathBuf,
+        /// Replace an existing file that is not an output of wingbox (never an input).
+        #[arg(long)]
+        force: bool,
     },
     /// Read a VSPAERO .lod, XFLR5, AVL strip-force, DegenGeom or airfoil file and write what it
     /// holds as a Stations table (CSV, or a sheet of a workbook) for review.
@@ -177,10 +230,10 @@ pub enum Command {
         /// Second workbook.
         b: PathBuf,
         /// Relative tolerance on numbers: |a − b| ≤ rel·max(|a|, |b|).
-        #[arg(long, default_value_t = 1e-9)]
+        #[arg(long, default_value_t = 1e-9, value_parser = tolerance_or_zero)]
         rel_tol: f64,
         /// Absolute tolerance on numbers.
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, default_value_t = 0.0, value_parser = tolerance_or_zero)]
         abs_tol: f64,
         /// Compare only this sheet.
         #[arg(long)]

@@ -31,6 +31,8 @@ pub fn run(cli: Cli) -> Result<i32> {
             iterate,
             tolerance,
             max_iterations,
+            no_workbook,
+            force,
         } => size::run(size::SizeOptions {
             input,
             output,
@@ -44,30 +46,43 @@ pub fn run(cli: Cli) -> Result<i32> {
             iterate,
             iterate_tolerance: tolerance,
             iterate_max: max_iterations,
+            no_workbook,
+            force,
         }),
-        Command::Sweep { input, vary, output, threads, shard, iterate, tolerance, max_iterations, merge, quiet } => {
-            sweep::run(sweep::SweepOptions {
-                input,
-                vary,
-                output,
-                threads,
-                shard,
-                iterate: iterate.then_some(wingbox::analysis::iterate::IterationSettings { tolerance, max_iterations }),
-                merge,
-                quiet,
-            })
-        }
+        Command::Sweep {
+            input,
+            vary,
+            output,
+            threads,
+            shard,
+            iterate,
+            tolerance,
+            max_iterations,
+            merge,
+            quiet,
+            force,
+        } => sweep::run(sweep::SweepOptions {
+            input,
+            vary,
+            output,
+            threads,
+            shard,
+            iterate: iterate.then_some(wingbox::analysis::iterate::IterationSettings { tolerance, max_iterations }),
+            merge,
+            quiet,
+            force,
+        }),
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),
         Command::Quirks => quirks::run(),
         Command::Import { input, case, surface, half, length_unit, output } => {
             import::run(&import::ImportOptions { input, case, surface, half, length_unit, output })
         }
-        Command::Convert { input, output } => convert::run(&input, &output),
-        Command::Vn { input, output } => vn::run(&input, output.as_deref()),
+        Command::Convert { input, output, force } => convert::run(&input, &output, force),
+        Command::Vn { input, output, force } => vn::run(&input, output.as_deref(), force),
         Command::Diff { a, b, rel_tol, abs_tol, sheet, max, no_formulas } => {
             diff::run(diff::DiffArgs { a: &a, b: &b, rel_tol, abs_tol, sheet, max, no_formulas })
         }
-        Command::Gust { input, output } => gust::run(&input, output.as_deref()),
+        Command::Gust { input, output, force } => gust::run(&input, output.as_deref(), force),
     }
 }

@@ -5,10 +5,11 @@ use std::path::{Path, PathBuf};
 use crate::cli::{CasesArg, MethodArg};
 use wingbox::analysis::baruna_thesis::Quirks;
 use wingbox::analysis::iterate::IterationSettings;
-use wingbox::analysis::{self, SizeOptions as AnalysisOptions, SizingRun, StandardRun};
+use wingbox::analysis::{self, CaseLimit, SizeOptions as AnalysisOptions, SizingRun, StandardRun};
 use wingbox::error::{Error, Result};
 use wingbox::model::{CasesMode, MethodKind};
-use wingbox::report;
+use wingbox::report::output_plan::{self, Format, OutputId, OutputPlan, RunInputs, Staging};
+use wingbox::report::{self, capacity};
 
 /// Options of `wingbox size`.
 #[derive(Debug, Clone)]
@@ -37,30 +38,123 @@ pub struct SizeOptions {
     pub iterate_tolerance: f64,
     /// Iteration limit.
     pub iterate_max: usize,
+    /// No workbook.
+    pub no_workbook: bool,
+    /// Replace existing files that are not wingbox outputs.
+    pub force: bool,
 }
 
-/// Write the condensed beam of each mass case as CSV (stations, point masses) and NASTRAN bulk
-/// data: `<stem>-beam-<mass case>.csv`, `…-masses.csv`, `….bdf`.
-fn write_beam_exports(dir: &Path, run: &StandardRun, input: &Path) -> Result<()> {
+/// The outputs of one `size` run, planned: the workbook, the JSON and the beam files.
+struct SizeOutputs {
+    plan: OutputPlan,
+    workbook: Option<OutputId>,
+    json: Option<OutputId>,
+    /// Per mass case (by name): its beam CSV, point-mass CSV and bulk data.
+    beam: Vec<(String, [OutputId; 3])>,
+}
+
+/// Every output of the run resolved and checked against the inputs (the input, the files its
+/// cells name) and against each other before anything is computed or written
+/// (`wingbox::report::output_plan`). Beam files are `<stem>-beam-<mass case>.csv`,
+/// `…-masses.csv` and `….bdf`, the mass-case name made a safe, unique slug.
+fn plan_outputs(opts: &SizeOptions, bundle: &wingbox::input::InputBundle) -> Result<SizeOutputs> {
+    let inputs = RunInputs::of(&opts.input, &bundle.named_files);
+    let mut plan = OutputPlan::new(inputs, opts.force);
+    let workbook = if opts.no_workbook {
+        None
+    } else {
+        let out = opts.output.clone().unwrap_or_else(|| default_output(&opts.input));
+        Some(plan.add(&out, Format::Workbook, "-o")?)
+    };
+    let json = opts.json.as_ref().map(|j| plan.add(j, Format::Json, "--json")).transpose()?;
+    let mut beam = Vec::new();
+    if let Some(dir) = &opts.beam_export {
+        if dir.exists() && !dir.is_dir() {
+            return Err(Error::Usage(format!("--beam-export {}: is a file; give a folder", dir.display())));
+        }
+        let stem = wingbox::input::aircraft::file_stem(&opts.input);
+        let names: Vec<&str> = bundle.aircraft.mass_cases.iter().map(|m| m.name.as_str()).collect();
+        let slugs = output_plan::unique_slugs(&names, &["", "-masses"]);
+        for (name, slug) in names.iter().zip(slugs) {
+            let base = format!("{stem}-beam-{slug}");
+            let files = [
+                plan.add(&dir.join(format!("{base}.csv")), Format::Csv, "--beam-export")?,
+                plan.add(&dir.join(format!("{base}-masses.csv")), Format::Csv, "--beam-export")?,
+                plan.add(&dir.join(format!("{base}.bdf")), Format::Bdf, "--beam-export")?,
+            ];
+            beam.push((name.to_string(), files));
+        }
+    }
+    if workbook.is_none() && json.is_none() && beam.is_empty() && opts.quiet {
+        return Err(Error::Usage(
+            "--no-workbook --quiet without --json or --beam-export: nothing to write or print".into(),
+        ));
+    }
+    Ok(SizeOutputs { plan, workbook, json, beam })
+}
+
+/// The case limit of the planned outputs: the Loads sheet's rows, the JSON's size.
+fn case_limit(outputs: &SizeOutputs, stations: usize) -> Option<CaseLimit> {
+    let mut limit: Option<CaseLimit> = None;
+    if outputs.workbook.is_some() {
+        limit = Some(CaseLimit {
+            max_cases: capacity::loads_sheet_max_cases(stations),
+            reason: format!(
+                "the Loads sheet of the workbook holds a row per case and station, and a sheet holds at most {} rows (Excel); \
+                 write --json with --no-workbook",
+                capacity::MAX_SHEET_ROWS
+            ),
+        });
+    }
+    if outputs.json.is_some() {
+        let max_cases = capacity::json_max_cases(stations);
+        if limit.as_ref().is_none_or(|l| max_cases < l.max_cases) {
+            limit = Some(CaseLimit {
+                max_cases,
+                reason: format!(
+                    "the JSON holds V, M and T per case and station, and wingbox writes files of up to {} MB",
+                    capacity::MAX_OUTPUT_BYTES >> 20
+                ),
+            });
+        }
+    }
+    limit
+}
+
+/// Write every planned output to its temporary file, then rename them all together; returns
+/// the files written.
+fn write_outputs(opts: &SizeOptions, outputs: SizeOutputs, run: &SizingRun) -> Result<Vec<String>> {
+    let input_name = opts.input.display().to_string();
+    let paths: Vec<PathBuf> = outputs.plan.paths().iter().map(|p| p.to_path_buf()).collect();
+    let output_error = |i: usize, message: String| Error::Output { path: paths[i].display().to_string(), message };
+    let mut staging = outputs.plan.begin();
+    if let Some(id) = outputs.workbook {
+        let book = report::workbook_bytes(run, &input_name, false).map_err(|e| output_error(0, e.to_string()))?;
+        staging.write(id, &book)?;
+    }
+    if let Some(id) = outputs.json {
+        let text = report::json::document_text(run).map_err(|e| output_error(0, e.to_string()))?;
+        staging.write(id, text.as_bytes())?;
+    }
+    if let (SizingRun::Standard(r), false) = (run, outputs.beam.is_empty()) {
+        write_beam_exports(&mut staging, &outputs.beam, r)?;
+    }
+    let written = staging.commit()?;
+    Ok(written.iter().map(|p| p.display().to_string()).collect())
+}
+
+/// The condensed beam of each mass case as CSV (stations, point masses) and NASTRAN bulk data.
+fn write_beam_exports(staging: &mut Staging, files: &[(String, [OutputId; 3])], run: &StandardRun) -> Result<()> {
     use wingbox::report::beam_export::{beam_csv, nastran_bulk_data, point_masses_csv, NastranOptions};
-    let stem = wingbox::input::aircraft::file_stem(input);
     let skin = &run.aircraft.materials.skin;
     let opts = NastranOptions { e_ref_pa: skin.e_pa, g_ref_pa: skin.g_pa, ..NastranOptions::default() };
-    let beams = run.structure.iter().flat_map(|s| &s.beams);
-    for (mass_case, beam) in beams {
-        let base = format!("{stem}-beam-{mass_case}");
-        let err = |e: wingbox::beam::BeamError| Error::Output {
-            path: dir.join(&base).display().to_string(),
-            message: e.to_string(),
-        };
-        let files = [
-            (format!("{base}.csv"), beam_csv(beam).map_err(err)?),
-            (format!("{base}-masses.csv"), point_masses_csv(beam).map_err(err)?),
-            (format!("{base}.bdf"), nastran_bulk_data(beam, &opts).map_err(err)?),
-        ];
-        for (name, text) in files {
-            report::files::write_atomic(&dir.join(name), text.as_bytes(), &[input])?;
-        }
+    let beams: Vec<&(String, wingbox::beam::BeamModel)> = run.structure.iter().flat_map(|s| &s.beams).collect();
+    for (name, ids) in files {
+        let Some((_, beam)) = beams.iter().find(|(n, _)| n == name) else { continue };
+        let err = |e: wingbox::beam::BeamError| Error::Model(format!("beam export of mass case {name}: {e}"));
+        staging.write(ids[0], beam_csv(beam).map_err(err)?.as_bytes())?;
+        staging.write(ids[1], point_masses_csv(beam).map_err(err)?.as_bytes())?;
+        staging.write(ids[2], nastran_bulk_data(beam, &opts).map_err(err)?.as_bytes())?;
     }
     Ok(())
 }
@@ -68,23 +162,6 @@ fn write_beam_exports(dir: &Path, run: &StandardRun, input: &Path) -> Result<()>
 /// The default output workbook: `outputs/<stem>-sized.xlsx`.
 pub fn default_output(input: &Path) -> PathBuf {
     PathBuf::from("outputs").join(format!("{}-sized.xlsx", wingbox::input::aircraft::file_stem(input)))
-}
-
-/// Write the workbook and, when asked, the JSON; returns the files written.
-fn write_outputs(opts: &SizeOptions, run: &SizingRun) -> Result<Vec<String>> {
-    let input_name = opts.input.display().to_string();
-    let out = opts.output.clone().unwrap_or_else(|| default_output(&opts.input));
-    let output_error = |path: &Path, message: String| Error::Output { path: path.display().to_string(), message };
-    let book = report::workbook_bytes(run, &input_name, false).map_err(|e| output_error(&out, e.to_string()))?;
-    let mut written = Vec::new();
-    report::files::write_atomic(&out, &book, &[&opts.input])?;
-    written.push(out.display().to_string());
-    if let Some(j) = &opts.json {
-        let text = report::json::document_text(run).map_err(|e| output_error(j, e.to_string()))?;
-        report::files::write_atomic(j, text.as_bytes(), &[&opts.input])?;
-        written.push(j.display().to_string());
-    }
-    Ok(written)
 }
 
 /// The library's options from the command line's, refusing combinations that do not apply to
@@ -117,19 +194,19 @@ fn analysis_options(opts: &SizeOptions, method: MethodKind) -> Result<AnalysisOp
     })
 }
 
-/// Run `wingbox size`: read, size, write, print.
+/// Run `wingbox size`: read, plan the outputs, size, write, print.
 pub fn run(opts: SizeOptions) -> Result<i32> {
-    let ac = wingbox::input::read_input(&opts.input)?.aircraft;
+    let bundle = wingbox::input::read_input(&opts.input)?;
     let method = match opts.method {
         Some(MethodArg::Standard) => MethodKind::Standard,
         Some(MethodArg::BarunaThesis) => MethodKind::BarunaThesis,
-        None => ac.method,
+        None => bundle.aircraft.method,
     };
-    let run = analysis::size(&ac, &analysis_options(&opts, method)?)?;
-    if let (SizingRun::Standard(r), Some(dir)) = (&run, &opts.beam_export) {
-        write_beam_exports(dir, r, &opts.input)?;
-    }
-    let written = write_outputs(&opts, &run)?;
+    let analysis_opts = analysis_options(&opts, method)?;
+    let outputs = plan_outputs(&opts, &bundle)?;
+    let limit = case_limit(&outputs, bundle.aircraft.stations.len());
+    let run = analysis::size_within(&bundle.aircraft, &analysis_opts, limit.as_ref())?;
+    let written = write_outputs(&opts, outputs, &run)?;
     if !opts.quiet {
         print!("{}", report::summary_text(&run, &opts.input.display().to_string(), &written));
     }

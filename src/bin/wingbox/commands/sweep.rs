@@ -9,6 +9,7 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use wingbox::error::{Error, Result};
+use wingbox::report::output_plan::{Format, OutputPlan, RunInputs};
 use wingbox::sweep::output::{self, CsvSink, XlsxSink};
 use wingbox::sweep::spec::VaryValue;
 use wingbox::sweep::{self, Evaluator, RunSummary, Shard, SweepError, SweepSpec, Vary};
@@ -32,6 +33,8 @@ pub struct SweepOptions {
     pub merge: Vec<PathBuf>,
     /// No progress bar, no summary.
     pub quiet: bool,
+    /// Replace an existing file that is not a wingbox output.
+    pub force: bool,
 }
 
 fn usage(e: SweepError) -> Error {
@@ -65,17 +68,11 @@ pub fn input_fingerprint(input: &Path) -> Result<u64> {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Format {
-    Csv,
-    Xlsx,
-}
-
 fn format_of(path: &Path) -> Result<Format> {
     match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         Some("csv") => Ok(Format::Csv),
-        Some("xlsx") => Ok(Format::Xlsx),
-        _ => Err(Error::Usage(format!("{}: the sweep output is .csv or .xlsx", path.display()))),
+        Some("xlsx") => Ok(Format::Workbook),
+        _ => Err(Error::Usage(format!("-o {}: the sweep output is .csv or .xlsx", path.display()))),
     }
 }
 
@@ -121,7 +118,7 @@ pub fn run(opts: SweepOptions) -> Result<i32> {
     let format = format_of(&out)?;
     let part = shard.unwrap_or_else(Shard::all);
     let rows = part.len(spec.total);
-    if format == Format::Xlsx && rows > output::MAX_XLSX_ROWS {
+    if format == Format::Workbook && rows > output::MAX_XLSX_ROWS {
         return Err(Error::Usage(format!(
             "{rows} variants: a workbook holds at most {} rows; write CSV (-o sweep.csv) or split the sweep with --shard",
             output::MAX_XLSX_ROWS
@@ -137,33 +134,38 @@ pub fn run(opts: SweepOptions) -> Result<i32> {
     let definition = output::definition_line(&name, input_fingerprint(&input)?, &spec, opts.iterate);
     let stem = wingbox::input::aircraft::file_stem(&input);
     let base_dir = wingbox::input::aircraft::base_dir(&input);
+    let named = wingbox::input::named_files(&sheets, &base_dir);
+    let mut plan = OutputPlan::new(RunInputs::of(&input, &named), opts.force);
+    let id = plan.add(&out, format, "-o")?;
 
     let t_prepare = Instant::now();
     let eval = pool.install(|| Evaluator::new(spec, sheets, &stem, &base_dir, opts.iterate)).map_err(usage)?;
     let prepare_s = t_prepare.elapsed().as_secs_f64();
     let pb = progress_bar(rows, opts.quiet);
     let t_run = Instant::now();
+    let mut staging = plan.begin();
     let summary: RunSummary = match format {
-        Format::Csv => {
-            let mut file = wingbox::report::files::AtomicFile::create(&out, &[&input])?;
-            let mut sink = CsvSink::new(&mut file, &definition, shard, &eval).map_err(|e| output_error(&out, e))?;
-            let s = pool
-                .install(|| sweep::run(&eval, part, &mut sink, &mut |done| pb.set_position(done)))
-                .map_err(|e| output_error(&out, e))?;
-            sink.finish().map_err(|e| output_error(&out, e))?;
-            file.commit()?;
-            s
-        }
-        Format::Xlsx => {
+        Format::Workbook => {
             let mut sink = XlsxSink::new(&definition, shard, &eval).map_err(|e| output_error(&out, e))?;
             let s = pool
                 .install(|| sweep::run(&eval, part, &mut sink, &mut |done| pb.set_position(done)))
                 .map_err(|e| output_error(&out, e))?;
             let bytes = sink.finish(&eval).map_err(|e| output_error(&out, e))?;
-            wingbox::report::files::write_atomic(&out, &bytes, &[&input])?;
+            staging.write(id, &bytes)?;
+            s
+        }
+        _ => {
+            // streamed into the temporary file: an interruption removes it (the signal handler)
+            let file = staging.file(id)?;
+            let mut sink = CsvSink::new(file, &definition, shard, &eval).map_err(|e| output_error(&out, e))?;
+            let s = pool
+                .install(|| sweep::run(&eval, part, &mut sink, &mut |done| pb.set_position(done)))
+                .map_err(|e| output_error(&out, e))?;
+            sink.finish().map_err(|e| output_error(&out, e))?;
             s
         }
     };
+    staging.commit()?;
     let run_s = t_run.elapsed().as_secs_f64();
     pb.finish_and_clear();
     if !opts.quiet {
@@ -215,15 +217,20 @@ fn merge(opts: &SweepOptions) -> Result<i32> {
     if format_of(&out)? != Format::Csv {
         return Err(Error::Usage(format!("{}: --merge writes CSV", out.display())));
     }
+    let mut plan_inputs = RunInputs::none();
+    for p in &opts.merge {
+        plan_inputs = plan_inputs.with(p);
+    }
+    let mut plan = OutputPlan::new(plan_inputs, opts.force);
+    let id = plan.add(&out, Format::Csv, "-o")?;
     let mut inputs = Vec::new();
     for p in &opts.merge {
         let f = std::fs::File::open(p).map_err(|source| Error::Io { path: p.display().to_string(), source })?;
         inputs.push((p.display().to_string(), BufReader::with_capacity(1 << 16, f)));
     }
-    let refs: Vec<&Path> = opts.merge.iter().map(PathBuf::as_path).collect();
-    let mut file = wingbox::report::files::AtomicFile::create(&out, &refs)?;
-    let rows = output::merge(inputs, &mut file).map_err(|e| output_error(&out, e))?;
-    file.commit()?;
+    let mut staging = plan.begin();
+    let rows = output::merge(inputs, staging.file(id)?).map_err(|e| output_error(&out, e))?;
+    staging.commit()?;
     if !opts.quiet {
         println!("merged {} shard file(s): {rows} variants in order\nwrote: {}", opts.merge.len(), out.display());
     }
