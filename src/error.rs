@@ -200,6 +200,17 @@ pub enum StructureError {
     Beam(#[from] crate::beam::BeamError),
 }
 
+/// Names listed in a message: at most 10, then "… and N more" (a list of 10 000 mass cases
+/// or 1 000 sheets would run to tens of thousands of characters on one line).
+pub fn cut_list<S: AsRef<str>>(items: &[S]) -> String {
+    const SHOWN: usize = 10;
+    let mut s = items.iter().take(SHOWN).map(|i| i.as_ref()).collect::<Vec<_>>().join(", ");
+    if items.len() > SHOWN {
+        s.push_str(&format!(" … and {} more", items.len() - SHOWN));
+    }
+    s
+}
+
 /// Result with [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
 
@@ -218,6 +229,14 @@ mod tests {
         assert_eq!(column_letters(52), "BA");
         assert_eq!(column_letters(701), "ZZ");
         assert_eq!(column_letters(702), "AAA");
+    }
+
+    #[test]
+    fn long_lists_are_cut() {
+        let names: Vec<String> = (0..10_000).map(|i| format!("case{i}")).collect();
+        let s = cut_list(&names);
+        assert_eq!(s, "case0, case1, case2, case3, case4, case5, case6, case7, case8, case9 … and 9990 more");
+        assert_eq!(cut_list(&["a", "b"]), "a, b");
     }
 
     #[test]

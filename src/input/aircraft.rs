@@ -229,7 +229,10 @@ fn component_materials(p: &Parameters, at: &Location, library: &[Material]) -> R
                     .collect();
                 InputError::new(
                     p.location_or(param, at),
-                    format!("unknown material '{wanted}' in parameter '{param}' (known: {})", names.join(", ")),
+                    format!(
+                        "unknown material '{wanted}' in parameter '{param}' (known: {})",
+                        crate::error::cut_list(&names)
+                    ),
                 )
             })
     };
@@ -300,6 +303,28 @@ fn check_tip(stations: &[Station], t: &Table, semi_span: f64, warnings: &mut Vec
     Ok(())
 }
 
+/// Every mass case a point mass names in its `cases` cell exists (an unknown name is an error at
+/// the cell: a misspelt case would silently leave the engine out of every case).
+fn check_point_mass_cases(t: &Table, point_masses: &[PointMass], mass_cases: &[MassCase]) -> Result<(), InputError> {
+    let Some(col) = t.find("cases") else { return Ok(()) };
+    for (row, pm) in t.rows.iter().zip(point_masses) {
+        for c in pm.cases.iter().flatten() {
+            if !mass_cases.iter().any(|m| m.name.eq_ignore_ascii_case(c)) {
+                let names: Vec<&str> = mass_cases.iter().map(|m| m.name.as_str()).collect();
+                return Err(InputError::new(
+                    t.location(row, col),
+                    format!(
+                        "point mass '{}' names mass case '{c}', which does not exist (mass cases: {})",
+                        pm.name,
+                        crate::error::cut_list(&names)
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// The tables of the optional sheets: tanks, point masses, mass cases, load cases, gauges.
 struct SheetLists {
     tanks: Vec<FuelTank>,
@@ -324,8 +349,9 @@ fn sheet_lists(
         Some(t) => read_tanks(&t, y_root, y_tip)?,
         None => vec![],
     };
-    let point_masses = match sheets.table("PointMasses")? {
-        Some(t) => read_point_masses(&t, stations, y_root, y_tip, warnings)?,
+    let point_mass_table = sheets.table("PointMasses")?;
+    let point_masses = match &point_mass_table {
+        Some(t) => read_point_masses(t, stations, y_root, y_tip, warnings)?,
         None => vec![],
     };
     let mass_cases = match sheets.table("MassCases")? {
@@ -338,12 +364,8 @@ fn sheet_lists(
             v
         }
     };
-    for pm in &point_masses {
-        for c in pm.cases.iter().flatten() {
-            if !mass_cases.iter().any(|m| m.name.eq_ignore_ascii_case(c)) {
-                warnings.push(format!("point mass '{}' names mass case '{c}', which does not exist", pm.name));
-            }
-        }
+    if let Some(t) = &point_mass_table {
+        check_point_mass_cases(t, &point_masses, &mass_cases)?;
     }
     let explicit_cases = match sheets.table("LoadCases")? {
         Some(t) => read_load_cases(&t, &mass_cases)?,
@@ -714,7 +736,7 @@ fn read_load_cases(t: &Table, mass_cases: &[MassCase]) -> Result<Vec<LoadCaseSpe
             let names: Vec<&str> = mass_cases.iter().map(|c| c.name.as_str()).collect();
             return Err(InputError::new(
                 t.location(row, mc),
-                format!("unknown mass case '{m}' (known: {})", names.join(", ")),
+                format!("unknown mass case '{m}' (known: {})", crate::error::cut_list(&names)),
             ));
         }
         let nv = t.required_number(row, n, D::Dimensionless)?;

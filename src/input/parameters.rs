@@ -93,6 +93,13 @@ impl Parameters {
             };
             let key = normalise_key(&raw_name).replace(' ', "_");
             let location = table.location(row, vcol);
+            if let c @ Cell::FormulaWithoutValue(_) = &row.cells[vcol] {
+                return Err(InputError::new(
+                    location,
+                    format!("the value of parameter '{raw_name}' is {}", c.describe()),
+                )
+                .with_hint(crate::input::table::FORMULA_HINT));
+            }
             let unit = match ucol {
                 Some(u) => table.text(row, u)?,
                 None => None,

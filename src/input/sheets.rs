@@ -92,7 +92,7 @@ impl SheetSet {
     /// The sheet `name`, or an error listing the sheets that exist.
     pub fn required_table(&self, name: &str) -> Result<Table, InputError> {
         self.table(name)?.ok_or_else(|| {
-            let have = self.names().join(", ");
+            let have = crate::error::cut_list(&self.names());
             let mut e = InputError::new(
                 Location::file(&self.display_name),
                 format!("missing sheet '{name}' (sheets found: {})", if have.is_empty() { "none" } else { &have }),
@@ -388,10 +388,18 @@ fn check_grid_size(
 
 /// Read every sheet of a workbook held in memory (xlsx, xlsm, xlsb, ods, xls; the kind is
 /// told from the bytes), opened through [`GuardedWorkbook`]: neither a zip bomb nor a stray far
-/// cell exhausts memory.
+/// cell exhausts memory. Two sheets whose names differ only in case are an error (every lookup
+/// ignores case, so one of them would be read silently).
 pub fn read_workbook_bytes(bytes: &[u8], display: &str) -> Result<SheetSet, InputError> {
     let mut book = GuardedWorkbook::from_bytes(bytes.to_vec(), display)?;
     let names: Vec<String> = book.book.sheet_names().to_vec();
+    check_unique_names(&names, |a, b| {
+        InputError::new(
+            Location::file(display),
+            format!("two sheets are named '{a}' and '{b}': sheet names are compared ignoring case, so wingbox cannot tell which to read"),
+        )
+        .with_hint("rename or delete one of them")
+    })?;
     let mut sheets = Vec::new();
     for name in names {
         let sheet = match &mut book.book {
@@ -403,8 +411,101 @@ pub fn read_workbook_bytes(bytes: &[u8], display: &str) -> Result<SheetSet, Inpu
     Ok(SheetSet { display_name: display.to_string(), sheets })
 }
 
+/// The first two of `names` equal ignoring case, as the error `dup` makes of them.
+fn check_unique_names(names: &[String], dup: impl Fn(&str, &str) -> InputError) -> Result<(), InputError> {
+    let mut seen: std::collections::HashMap<String, &str> = std::collections::HashMap::new();
+    for n in names {
+        if let Some(first) = seen.insert(n.to_lowercase(), n) {
+            return Err(dup(first, n));
+        }
+    }
+    Ok(())
+}
+
+/// Longest text of a cell (Excel's limit, "Excel specifications and limits": 32 767
+/// characters): longer text cannot be written back to a workbook, so it is refused where it is
+/// read, at its cell.
+pub const MAX_CELL_CHARS: usize = 32_767;
+
+/// Refuse a text cell longer than [`MAX_CELL_CHARS`] at `location`.
+fn check_cell_text(cell: &Cell, location: impl FnOnce() -> Location) -> Result<(), InputError> {
+    if let Cell::Text(t) = cell {
+        if t.len() > MAX_CELL_CHARS {
+            let n = t.chars().count();
+            if n > MAX_CELL_CHARS {
+                return Err(InputError::new(
+                    location(),
+                    format!("the cell holds {n} characters of text; a spreadsheet cell holds at most {MAX_CELL_CHARS}"),
+                )
+                .with_hint("shorten it (names and notes are short)"));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The cells of one sheet, by absolute position (0-based row and column).
+struct SheetCells<'a> {
+    display: &'a str,
+    name: &'a str,
+    cells: Vec<(usize, usize, Cell)>,
+    bounds: Option<(usize, usize, usize, usize)>,
+}
+
+impl SheetCells<'_> {
+    /// Add a non-blank cell, checking its text and the grid it makes.
+    fn push(&mut self, r: usize, c: usize, value: Cell) -> Result<(), InputError> {
+        check_cell_text(&value, || Location::cell(self.display, self.name, r + 1, c))?;
+        let (r0, c0, r1, c1) = self.bounds.unwrap_or((r, c, r, c));
+        let b = (r0.min(r), c0.min(c), r1.max(r), c1.max(c));
+        check_grid_size(self.display, self.name, b.2 - b.0 + 1, b.3 - b.1 + 1, Some((r + 1, c)))?;
+        if self.cells.len() >= MAX_SHEET_CELLS {
+            return Err(InputError::new(
+                Location::sheet(self.display, self.name),
+                format!("the sheet holds more than {MAX_SHEET_CELLS} cells; wingbox reads sheets of up to {MAX_SHEET_CELLS} cells"),
+            ));
+        }
+        self.bounds = Some(b);
+        self.cells.push((r, c, value));
+        Ok(())
+    }
+
+    /// Mark every formula of `formulas` (positions from its start) whose cell has no value as
+    /// [`Cell::FormulaWithoutValue`]; `has_value` tells the cells that hold one (an empty text
+    /// counts: the formula's value is "").
+    fn add_formulas(
+        &mut self,
+        formulas: &calamine::Range<String>,
+        has_value: &std::collections::HashSet<(usize, usize)>,
+    ) -> Result<(), InputError> {
+        let Some((fr, fc)) = formulas.start() else { return Ok(()) };
+        for (r, c, f) in formulas.used_cells() {
+            let (r, c) = (r + fr as usize, c + fc as usize);
+            if !f.trim().is_empty() && !has_value.contains(&(r, c)) {
+                self.push(r, c, Cell::FormulaWithoutValue(f.clone()))?;
+            }
+        }
+        Ok(())
+    }
+
+    fn into_sheet(self) -> RawSheet {
+        let (name, file) = (self.name.to_string(), self.display.to_string());
+        let Some((r0, c0, r1, c1)) = self.bounds else {
+            return RawSheet { name, file, first_row: 1, first_col: 0, grid: vec![] };
+        };
+        let mut grid = vec![vec![Cell::Empty; c1 - c0 + 1]; r1 - r0 + 1];
+        for (r, c, v) in self.cells {
+            if let Some(slot) = grid.get_mut(r - r0).and_then(|row| row.get_mut(c - c0)) {
+                *slot = v;
+            }
+        }
+        RawSheet { name, file, first_row: r0 + 1, first_col: c0, grid }
+    }
+}
+
 /// One xlsx sheet, its cells streamed: the grid is built only once its size is known to be sane
-/// (None for a sheet without cells, e.g. a chart sheet).
+/// (None for a sheet without cells, e.g. a chart sheet). A formula without a saved value (a
+/// workbook written by a program that does not calculate) is kept as such, not read as empty.
 fn xlsx_sheet<RS: std::io::Read + std::io::Seek>(
     wb: &mut calamine::Xlsx<RS>,
     display: &str,
@@ -414,38 +515,26 @@ fn xlsx_sheet<RS: std::io::Read + std::io::Seek>(
         InputError::new(Location::file(display), format!("cannot read the workbook: {e}"))
             .with_hint("is it a real spreadsheet file, saved and not password-protected?")
     };
-    let mut cells: Vec<(usize, usize, Cell)> = Vec::new();
+    let mut sheet = SheetCells { display, name, cells: Vec::new(), bounds: None };
+    let mut has_value = std::collections::HashSet::new();
     let Ok(mut reader) = wb.worksheet_cells_reader(name) else { return Ok(None) };
-    let (mut r0, mut c0, mut r1, mut c1) = (usize::MAX, usize::MAX, 0usize, 0usize);
     loop {
         let next = reader.next_cell().map_err(|e| cannot(&format!("sheet '{name}': {e}")))?;
         let Some(cell) = next else { break };
         let (r, c) = (cell.get_position().0 as usize, cell.get_position().1 as usize);
         let value = data_ref_to_cell(cell.get_value().clone());
-        if value.is_blank() {
-            continue;
+        if value != Cell::Empty {
+            has_value.insert((r, c));
         }
-        (r0, c0, r1, c1) = (r0.min(r), c0.min(c), r1.max(r), c1.max(c));
-        check_grid_size(display, name, r1 - r0 + 1, c1 - c0 + 1, Some((r + 1, c)))?;
-        if cells.len() >= MAX_SHEET_CELLS {
-            return Err(InputError::new(
-                Location::sheet(display, name),
-                format!("the sheet holds more than {MAX_SHEET_CELLS} cells; wingbox reads sheets of up to {MAX_SHEET_CELLS} cells"),
-            ));
-        }
-        cells.push((r, c, value));
-    }
-    let file = display.to_string();
-    if cells.is_empty() {
-        return Ok(Some(RawSheet { name: name.to_string(), file, first_row: 1, first_col: 0, grid: vec![] }));
-    }
-    let mut grid = vec![vec![Cell::Empty; c1 - c0 + 1]; r1 - r0 + 1];
-    for (r, c, v) in cells {
-        if let Some(slot) = grid.get_mut(r - r0).and_then(|row| row.get_mut(c - c0)) {
-            *slot = v;
+        if !value.is_blank() {
+            sheet.push(r, c, value)?;
         }
     }
-    Ok(Some(RawSheet { name: name.to_string(), file, first_row: r0 + 1, first_col: c0, grid }))
+    drop(reader);
+    if let Ok(formulas) = wb.worksheet_formula(name) {
+        sheet.add_formulas(&formulas, &has_value)?;
+    }
+    Ok(Some(sheet.into_sheet()))
 }
 
 /// One sheet of an xls, xlsb or ods workbook from its range (None for a sheet without cells,
@@ -466,9 +555,23 @@ fn range_sheet(book: &mut GuardedWorkbook, name: &str) -> Result<Option<RawSheet
     let (h, w) = range.get_size();
     let far = range.end().map(|(r, c)| (r as usize + 1, c as usize));
     check_grid_size(&display, name, h, w, far)?;
-    let (first_row, first_col) = range.start().map(|(r, c)| (r as usize + 1, c as usize)).unwrap_or((1, 0));
-    let grid = range.rows().map(|r| r.iter().map(data_to_cell).collect()).collect();
-    Ok(Some(RawSheet { name: name.to_string(), file: display, first_row, first_col, grid }))
+    let mut sheet = SheetCells { display: &display, name, cells: Vec::new(), bounds: None };
+    let mut has_value = std::collections::HashSet::new();
+    if let Some((r0, c0)) = range.start() {
+        for (r, c, d) in range.used_cells() {
+            let (r, c) = (r + r0 as usize, c + c0 as usize);
+            let value = data_to_cell(d);
+            if value != Cell::Empty {
+                has_value.insert((r, c));
+            }
+            if !value.is_blank() {
+                sheet.push(r, c, value)?;
+            }
+        }
+    }
+    let formulas = book.formulas(name).unwrap_or_default();
+    sheet.add_formulas(&formulas, &has_value)?;
+    Ok(Some(sheet.into_sheet()))
 }
 
 /// The dense size of every table of an ODS `content.xml`, from its `number-rows-repeated` and
@@ -570,6 +673,15 @@ fn read_csv_folder(dir: &Path, display: &str) -> Result<SheetSet, Error> {
         .collect();
     files.sort();
     check_sheet_count(display, files.len())?;
+    let stems: Vec<String> =
+        files.iter().map(|f| f.file_stem().and_then(|s| s.to_str()).unwrap_or("").to_string()).collect();
+    check_unique_names(&stems, |a, b| {
+        InputError::new(
+            Location::file(display),
+            format!("two CSV files are named '{a}' and '{b}': sheet names are compared ignoring case, so wingbox cannot tell which to read"),
+        )
+        .with_hint("rename or delete one of them")
+    })?;
     let mut sheets = Vec::new();
     for f in files {
         let name = f.file_stem().and_then(|s| s.to_str()).unwrap_or("").to_string();
@@ -664,6 +776,20 @@ pub fn parse_csv_bytes(bytes: &[u8], display: &str) -> Result<Vec<Vec<Cell>>, In
                 ),
             )
             .with_hint("close the quote or remove it"));
+        }
+        for (i, field) in rec.iter().enumerate() {
+            if field.len() > MAX_CELL_CHARS && field.chars().count() > MAX_CELL_CHARS {
+                return Err(InputError::new(
+                    Location::line(display, line as usize),
+                    format!(
+                        "field {} (column {}) holds {} characters of text; a spreadsheet cell holds at most {MAX_CELL_CHARS}",
+                        i + 1,
+                        crate::error::column_letters(i),
+                        field.chars().count()
+                    ),
+                )
+                .with_hint("shorten it (names and notes are short)"));
+            }
         }
         cells = cells.saturating_add(rec.len());
         if cells > MAX_SHEET_CELLS {

@@ -102,7 +102,12 @@ fn check_rows(t: &Table, warnings: &mut Vec<String>) -> Result<(), InputError> {
 /// The spanwise column: `y \[m\]`, else `eta [-]`.
 fn y_column(t: &Table) -> Result<(usize, bool), InputError> {
     match (t.find("y"), t.find("eta")) {
-        (Some(c), _) => Ok((c, false)),
+        (Some(_), Some(e)) => Err(InputError::new(
+            t.header_location(e),
+            "both 'y' and 'eta' are given: give one of them (eta = y/(b/2)); wingbox will not choose between them",
+        )
+        .with_hint("delete one of the two columns")),
+        (Some(c), None) => Ok((c, false)),
         (None, Some(c)) => Ok((c, true)),
         (None, None) => {
             let e = t.missing("y", "y [m]");

@@ -19,7 +19,13 @@ pub enum Cell {
     Error(String),
     /// A date or time (Excel serial) where a number may have been meant.
     DateTime(f64),
+    /// A formula whose value was never saved (a workbook written by a program that does not
+    /// calculate): its text, e.g. `=B2*2`.
+    FormulaWithoutValue(String),
 }
+
+/// What to do about a formula without a saved value.
+pub const FORMULA_HINT: &str = "open the workbook in Excel or LibreOffice and save it, so that its values are stored";
 
 impl Cell {
     /// True for an empty cell or one holding only whitespace.
@@ -45,6 +51,7 @@ impl Cell {
             }
             Cell::Error(e) => format!("the error value {e}"),
             Cell::DateTime(v) => format!("a date/time (serial {v})"),
+            Cell::FormulaWithoutValue(f) => format!("a formula with no saved value ({})", formula_text(f)),
         }
     }
     /// The text of a cell for text-valued fields (numbers are printed).
@@ -63,6 +70,13 @@ impl Cell {
             _ => None,
         }
     }
+}
+
+/// A formula for a message: with its `=`, at most 60 characters.
+fn formula_text(f: &str) -> String {
+    let f = f.trim_start_matches('=');
+    let short: String = f.chars().take(60).collect();
+    format!("={short}{}", if f.chars().count() > 60 { "…" } else { "" })
 }
 
 /// Parse a number as a user would type it: surrounding spaces allowed; `1e3`, `-.5` accepted;
@@ -300,6 +314,11 @@ impl Table {
                 self.location(row, col),
                 format!("expected text in '{}', found the error value {e}", self.columns[col].raw),
             )),
+            c @ Cell::FormulaWithoutValue(_) => Err(InputError::new(
+                self.location(row, col),
+                format!("'{}' holds {}", self.columns[col].raw, c.describe()),
+            )
+            .with_hint(FORMULA_HINT)),
             c => Ok(c.as_text()),
         }
     }
@@ -335,6 +354,9 @@ pub fn read_number(cell: &Cell, location: Location, column: &str) -> Result<Opti
             .with_hint("fix the formula that produced it")),
         Cell::DateTime(_) => Err(InputError::new(location, format!("{expected}, found a date"))
             .with_hint("the cell is formatted as a date; format it as a number")),
+        c @ Cell::FormulaWithoutValue(_) => {
+            Err(InputError::new(location, format!("{expected}, found {}", c.describe())).with_hint(FORMULA_HINT))
+        }
     }
 }
 

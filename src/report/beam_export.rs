@@ -57,18 +57,14 @@ impl Default for NastranOptions {
     }
 }
 
-fn csv_error(e: impl std::fmt::Display) -> BeamError {
-    BeamError::Export { message: e.to_string() }
-}
-
+/// The table as CSV, every text cell guarded against formula injection (`csv_safe`: a point
+/// mass named `=…` is text to a spreadsheet).
 fn csv_string(header: &[&str], rows: Vec<Vec<String>>) -> Result<String, BeamError> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(header).map_err(csv_error)?;
+    let mut out = crate::report::csv_safe::record(header);
     for r in rows {
-        w.write_record(&r).map_err(csv_error)?;
+        out.push_str(&crate::report::csv_safe::record(&r));
     }
-    let bytes = w.into_inner().map_err(csv_error)?;
-    String::from_utf8(bytes).map_err(csv_error)
+    Ok(out)
 }
 
 /// The per-node beam table as CSV, header `key [unit]` (docs/design.md §7), one row per node:

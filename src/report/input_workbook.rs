@@ -71,7 +71,7 @@ pub fn sheets_workbook(sheets: &SheetSet) -> Result<Vec<u8>, XlsxError> {
                     Cell::Bool(b) => {
                         ws.write_boolean(r, c, *b)?;
                     }
-                    Cell::Error(_) | Cell::DateTime(_) => {}
+                    Cell::Error(_) | Cell::DateTime(_) | Cell::FormulaWithoutValue(_) => {}
                 }
             }
             if is_header {

@@ -3,6 +3,7 @@
 pub mod beam_export;
 pub mod capacity;
 pub(crate) mod charts;
+pub mod csv_safe;
 pub mod diff;
 pub mod files;
 pub mod formulas;

@@ -14,6 +14,7 @@ use rust_xlsxwriter::{
 };
 
 use crate::analysis::iterate::IterationSettings;
+use crate::report::csv_safe;
 use crate::sweep::eval::{Evaluator, Row};
 use crate::sweep::run::{RowSink, Shard};
 use crate::sweep::spec::{SweepSpec, VaryValue};
@@ -72,9 +73,22 @@ pub fn fnv1a64(bytes: &[u8], mut hash: u64) -> u64 {
 pub const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 
 /// The definition line of a sweep of `spec` over the input named `input` with fingerprint
-/// `fingerprint` (and the iteration settings, when it iterates).
+/// `fingerprint` (and the iteration settings, when it iterates). It holds no comma, double
+/// quote or control character (in the input name and the `--vary` texts they become `;`, `'`
+/// and `_`), so a spreadsheet reads it as one cell beginning with `#`, never a formula.
 pub fn definition_line(input: &str, fingerprint: u64, spec: &SweepSpec, iterate: Option<IterationSettings>) -> String {
-    let varies: Vec<String> = spec.varies.iter().map(|v| format!("vary {}", v.text)).collect();
+    let plain = |t: &str| -> String {
+        t.chars()
+            .map(|c| match c {
+                ',' => ';',
+                '"' => '\'',
+                c if c.is_control() => '_',
+                c => c,
+            })
+            .collect()
+    };
+    let input = plain(input);
+    let varies: Vec<String> = spec.varies.iter().map(|v| format!("vary {}", plain(&v.text))).collect();
     let it =
         iterate.map(|s| format!(" | iterate tolerance {} max {}", s.tolerance, s.max_iterations)).unwrap_or_default();
     format!(
@@ -151,9 +165,10 @@ fn io(e: impl std::fmt::Display) -> SweepError {
     SweepError::Output(e.to_string())
 }
 
-/// Rows as CSV, streamed to a writer.
+/// Rows as CSV, streamed to a writer; every text cell guarded against formula injection
+/// (`report::csv_safe`).
 pub struct CsvSink<W: Write> {
-    out: csv::Writer<W>,
+    out: W,
 }
 
 impl<W: Write> CsvSink<W> {
@@ -163,20 +178,20 @@ impl<W: Write> CsvSink<W> {
         if let Some(s) = shard {
             writeln!(out, "{}", shard_line(s)).map_err(io)?;
         }
-        let mut w = csv::Writer::from_writer(out);
-        w.write_record(header(&eval.spec, eval.iterate.is_some())).map_err(io)?;
-        Ok(CsvSink { out: w })
+        out.write_all(csv_safe::record(&header(&eval.spec, eval.iterate.is_some())).as_bytes()).map_err(io)?;
+        Ok(CsvSink { out })
     }
 
     /// Flush and give back the writer.
-    pub fn finish(self) -> Result<W, SweepError> {
-        self.out.into_inner().map_err(|e| SweepError::Output(e.to_string()))
+    pub fn finish(mut self) -> Result<W, SweepError> {
+        self.out.flush().map_err(io)?;
+        Ok(self.out)
     }
 }
 
 impl<W: Write> RowSink for CsvSink<W> {
     fn row(&mut self, eval: &Evaluator, row: &Row) -> Result<(), SweepError> {
-        self.out.write_record(csv_fields(eval, row)).map_err(io)
+        self.out.write_all(csv_safe::record(&csv_fields(eval, row)).as_bytes()).map_err(io)
     }
 }
 
@@ -498,7 +513,10 @@ pub fn merge<R: BufRead, W: Write>(inputs: Vec<(String, R)>, mut out: W) -> Resu
     }
     let missing: Vec<String> = (0..n).filter(|&k| by_index[k as usize].is_none()).map(|k| format!("{k}/{n}")).collect();
     if !missing.is_empty() {
-        return Err(SweepError::Merge(format!("the shards are not complete: missing {}", missing.join(", "))));
+        return Err(SweepError::Merge(format!(
+            "the shards are not complete: missing {}",
+            crate::error::cut_list(&missing)
+        )));
     }
     let name0 = files[0].name.clone();
     let header = files[0].reader.byte_headers().map_err(|e| SweepError::Merge(format!("{name0}: {e}")))?.clone();
@@ -509,8 +527,9 @@ pub fn merge<R: BufRead, W: Write>(inputs: Vec<(String, R)>, mut out: W) -> Resu
         }
     }
     writeln!(out, "{}", files[0].definition).map_err(io)?;
-    let mut w = csv::Writer::from_writer(out);
-    w.write_byte_record(&header).map_err(io)?;
+    let text =
+        |r: &csv::ByteRecord| -> Vec<String> { r.iter().map(|f| String::from_utf8_lossy(f).into_owned()).collect() };
+    out.write_all(csv_safe::record(&text(&header)).as_bytes()).map_err(io)?;
     let order: Vec<usize> = by_index.into_iter().map(|i| i.expect("complete")).collect();
     let mut rec = csv::ByteRecord::new();
     for i in 0..total {
@@ -526,13 +545,13 @@ pub fn merge<R: BufRead, W: Write>(inputs: Vec<(String, R)>, mut out: W) -> Resu
                 String::from_utf8_lossy(rec.get(0).unwrap_or_default())
             )));
         }
-        w.write_byte_record(&rec).map_err(io)?;
+        out.write_all(csv_safe::record(&text(&rec)).as_bytes()).map_err(io)?;
     }
     for f in files.iter_mut() {
         if f.reader.read_byte_record(&mut rec).map_err(|e| SweepError::Merge(format!("{}: {e}", f.name)))? {
             return Err(SweepError::Merge(format!("{}: rows after the last variant of its shard", f.name)));
         }
     }
-    w.flush().map_err(io)?;
+    out.flush().map_err(io)?;
     Ok(total)
 }
