@@ -8,6 +8,10 @@ pub const MAX_STATIONS: usize = 100_000;
 pub const MAX_ITEMS: usize = 10_000;
 /// Most altitudes of the load-case matrix.
 pub const MAX_ALTITUDES: usize = 100;
+/// Most V-n diagrams (mass cases × altitudes): each is a flight envelope with its tuned gusts
+/// searched at VC and VD, about 3 ms of work (`docs/performance.md`), so 10 000 take half a
+/// minute; 10 000 mass cases × 100 altitudes (each within its own limit) would take an hour.
+pub const MAX_DIAGRAMS: usize = 10_000;
 /// Most (load case × station) values of one quantity: 50 million (3 quantities × 8 bytes ×
 /// 50 M = 1.2 GB for the per-case loads). Beyond that the run would exhaust memory.
 pub const MAX_CASE_STATIONS: usize = 50_000_000;

@@ -96,6 +96,18 @@ fn sizes(ac: &Aircraft, o: &Origin, f: &mut Findings) {
     if ac.mass_cases.is_empty() {
         f.error(o.sheet("MassCases"), "the aircraft has no mass case");
     }
+    let diagrams = ac.mass_cases.len().saturating_mul(ac.altitudes_m.len().max(1));
+    if diagrams > MAX_DIAGRAMS {
+        f.error_hint(
+            o.parameter("altitudes"),
+            format!(
+                "{} mass cases × {} altitudes = {diagrams} V-n diagrams: wingbox builds at most {MAX_DIAGRAMS}",
+                ac.mass_cases.len(),
+                ac.altitudes_m.len().max(1)
+            ),
+            "use fewer mass cases or altitudes",
+        );
+    }
     let cases = generated_case_estimate(ac).saturating_add(ac.explicit_cases.len());
     if cases.saturating_mul(n) > MAX_CASE_STATIONS {
         f.error_hint(

@@ -10,6 +10,15 @@
 /// by 16 384 columns).
 pub const MAX_SHEET_ROWS: usize = 1_048_576;
 
+/// Columns of an Excel worksheet.
+pub const MAX_SHEET_COLUMNS: usize = 16_384;
+
+/// The most V-n diagrams (mass cases × altitudes) whose chart data fit the columns of the
+/// workbook's `V-n` sheet (a block of columns per diagram).
+pub fn vn_sheet_max_diagrams() -> usize {
+    MAX_SHEET_COLUMNS / crate::report::vn_sheet::CHART_DATA_COLUMNS as usize
+}
+
 /// Largest output file wingbox writes \[bytes\] (1 GiB, the limit of an input file,
 /// `input::sheets::MAX_INPUT_BYTES`: what wingbox writes it can read back).
 pub const MAX_OUTPUT_BYTES: u64 = 1 << 30;
@@ -84,6 +93,7 @@ mod tests {
         let c = json_max_cases(1_000);
         assert!(json_bytes(c, 1_000) <= MAX_OUTPUT_BYTES && json_bytes(c + 1, 1_000) > MAX_OUTPUT_BYTES);
         assert!(check_svg("V-n diagrams", 256, VN_DIAGRAM_BYTES).is_ok());
+        assert_eq!(vn_sheet_max_diagrams(), 1365);
         let e = check_svg("V-n diagrams (20 mass cases × 100 altitudes)", 2_000, VN_DIAGRAM_BYTES).unwrap_err();
         assert_eq!(
             e,

@@ -175,6 +175,11 @@ impl OutputPlan {
         Ok(OutputId(self.outputs.len() - 1))
     }
 
+    /// The destination of output `id`.
+    pub fn path(&self, id: OutputId) -> &Path {
+        &self.outputs[id.0].path
+    }
+
     /// The planned outputs, in the order they were added.
     pub fn paths(&self) -> Vec<&Path> {
         self.outputs.iter().map(|o| o.path.as_path()).collect()
@@ -203,6 +208,11 @@ impl Staging {
             *slot = Some(AtomicFile::create_unchecked(&self.plan.outputs[id.0].path)?);
         }
         slot.as_mut().ok_or_else(|| Error::Model("output slot empty".into()))
+    }
+
+    /// The destination of output `id`.
+    pub fn path(&self, id: OutputId) -> &Path {
+        &self.plan.outputs[id.0].path
     }
 
     /// Write the whole of output `id`.

@@ -93,8 +93,9 @@ const TUNED_COLUMNS: [TunedColumn; 8] = [
     TunedColumn { key: "rebound", unit: "", format: F::General, note: "Whether the extreme at {up} is the rebound after the gust", value: |t| t.rebound.to_string().into() },
 ];
 
-/// Width of one diagram's block of chart-data columns.
-const CHART_DATA_COLUMNS: u16 = 12;
+/// Width of one diagram's block of chart-data columns (so a sheet holds the chart data of at
+/// most 16 384 / 12 = 1 365 diagrams, `capacity::vn_sheet_max_diagrams`).
+pub(crate) const CHART_DATA_COLUMNS: u16 = 12;
 
 /// Write the V-n sheet.
 pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Result<(), XlsxError> {
@@ -122,7 +123,7 @@ pub fn vn_sheet(ws: &mut Worksheet, fm: &Formats, diagrams: &[VnDiagram]) -> Res
         &fm.caption,
     )?;
     for (i, dg) in d.iter().enumerate() {
-        let c0 = i as u16 * CHART_DATA_COLUMNS;
+        let c0 = u16::try_from(i * CHART_DATA_COLUMNS as usize).map_err(|_| XlsxError::RowColumnLimitError)?;
         let data = ChartData::of(dg);
         write_cells(ws, fm, data_row, c0, &chart_data_columns(dg), &data.cells())?;
         let chart = data.chart(dg, data_row, c0);

@@ -73,6 +73,7 @@ pub fn vn_svg_grid(diagrams: &[VnDiagram], columns: usize) -> Result<String, VnS
         }
         root.present().map_err(draw_error)?;
     }
+    crate::report::output_plan::mark_svg(&mut svg);
     Ok(svg)
 }
 

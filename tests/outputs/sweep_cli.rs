@@ -57,7 +57,8 @@ fn factorial_order_and_count() {
     );
     let text = std::fs::read_to_string(&out).unwrap();
     assert!(text.starts_with("# wingbox sweep v1 | input baruna.xlsx fnv1a64:"), "{text}");
-    assert!(text.lines().next().unwrap().contains("| vary rib_pitch[mm]=500:700:100 | vary skin_material=AL2024-T3,AL7075-T6 | vary min_gauge_skin[mm]=1.6 | variants 6 |"));
+    // the definition line holds no comma (a spreadsheet reads it as one cell): lists with ';'
+    assert!(text.lines().next().unwrap().contains("| vary rib_pitch[mm]=500:700:100 | vary skin_material=AL2024-T3;AL7075-T6 | vary min_gauge_skin[mm]=1.6 | variants 6 |"));
     let (h, rows) = read_csv(&out);
     assert_eq!(&h[..4], ["variant", "rib_pitch [mm]", "skin_material", "min_gauge_skin [mm]"]);
     assert_eq!(rows.len(), 6);

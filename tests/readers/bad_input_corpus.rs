@@ -299,3 +299,223 @@ fn validation_warnings_reach_the_summary_and_the_json() {
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("w.json")).unwrap()).unwrap();
     assert!(json["warnings"].as_array().unwrap().iter().any(|w| w == warning), "{}", json["warnings"]);
 }
+
+/// One case of the issue-19 entries (`tests/bad_inputs/reliab/`): the arguments (`{in}` the
+/// entry, `{out}` a fresh folder two levels below a temporary folder), the exit code, texts
+/// the output must and must not hold, and files (under `{out}`) with a text each must hold.
+struct Reliability {
+    entry: &'static str,
+    args: &'static [&'static str],
+    code: i32,
+    says: &'static [&'static str],
+    never: &'static [&'static str],
+    files: &'static [(&'static str, &'static str)],
+}
+
+const RELIABILITY_CASES: &[Reliability] = &[
+    Reliability {
+        entry: "reliab/sheets_differing_in_case.ods",
+        args: &["size", "{in}", "-o", "{out}/a.xlsx", "--quiet"],
+        code: 1,
+        says: &["reliab/sheets_differing_in_case.ods: two sheets are named 'Stations' and 'stations': sheet names are compared ignoring case"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/sheets_differing_in_case",
+        args: &["validate", "{in}"],
+        code: 1,
+        says: &["reliab/sheets_differing_in_case: two CSV files are named 'Stations' and 'stations'", "rename or delete one"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/y_and_eta",
+        args: &["validate", "{in}"],
+        code: 1,
+        says: &["reliab/y_and_eta/Stations.csv: Stations!F1: both 'y' and 'eta' are given: give one of them"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/point_mass_unknown_mass_case",
+        args: &["size", "{in}", "-o", "{out}/a.xlsx", "--quiet"],
+        code: 1,
+        says: &["PointMasses.csv: PointMasses!D2: point mass 'pod' names mass case 'CRUISE', which does not exist (mass cases: MTOW)"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/formula_without_value.xlsx",
+        args: &["size", "{in}", "-o", "{out}/a.xlsx", "--quiet"],
+        code: 1,
+        says: &[
+            "reliab/formula_without_value.xlsx: Stations!B3: expected a number in 'chord [m]', found a formula with no saved value (=2*1)",
+            "open the workbook in Excel or LibreOffice and save it",
+        ],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/formula_without_value_parameter.xlsx",
+        args: &["validate", "{in}"],
+        code: 1,
+        says: &["Aircraft!B6: the value of parameter 'vc' is a formula with no saved value (=50*2)"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/long_name",
+        args: &["size", "{in}", "-o", "{out}/a.xlsx", "--quiet"],
+        code: 1,
+        says: &["reliab/long_name/MassCases.csv:2: field 1 (column A) holds 40000 characters of text; a spreadsheet cell holds at most 32767"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/many_mass_cases",
+        args: &["vn", "{in}", "-o", "{out}/vn.svg"],
+        code: 1,
+        says: &["vn.svg: cannot write output: 2000 V-n diagrams (20 mass cases × 100 altitudes) would make an SVG of about 250 MB; wingbox draws SVGs of up to 32 MB"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/many_mass_cases",
+        args: &["gust", "{in}", "-o", "{out}/gust.svg"],
+        code: 1,
+        says: &["2000 tuned-gust studies (20 mass cases × 100 altitudes) would make an SVG of about 250 MB"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/many_mass_cases",
+        args: &["size", "{in}", "-o", "{out}/a.xlsx", "--quiet"],
+        code: 1,
+        says: &["a.xlsx: cannot write output: 2000 V-n diagrams (20 mass cases × 100 altitudes): the V-n sheet of the workbook holds the chart data of at most 1365 diagrams in Excel's 16384 columns"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/unknown_mass_case_long_list",
+        args: &["validate", "{in}"],
+        code: 1,
+        says: &["LoadCases!B2: unknown mass case 'NOPE' (known: m0, m1, m2, m3, m4, m5, m6, m7, m8, m9 … and 1990 more)"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
+        entry: "reliab/control_characters",
+        args: &["size", "{in}", "-o", "{out}/c.xlsx"],
+        code: 0,
+        says: &["wingbox 0.1.0 — Bad\\u{1b}]0;owned\\u{7}\\u{1b}[2J\\u{9b}31m (part25)"],
+        never: &["\u{1b}", "\u{7}", "\u{9b}"],
+        files: &[("c.xlsx", "")],
+    },
+    Reliability {
+        entry: "reliab/formula_like_names",
+        args: &["size", "{in}", "-o", "{out}/f.xlsx", "--beam-export", "{out}/beam", "--quiet"],
+        code: 0,
+        says: &[],
+        never: &[],
+        files: &[
+            ("beam/formula_like_names-beam-MTOW-masses.csv", "\n\"'=1+2\",2,"),
+            ("beam/formula_like_names-beam-MTOW-masses.csv", "\n\"'@SUM(A1)\",3,"),
+        ],
+    },
+    Reliability {
+        entry: "reliab/formula_like_names",
+        args: &["sweep", "{in}", "--vary", "rib_pitch=0.4,0.5", "-o", "{out}/s.csv", "--quiet"],
+        code: 0,
+        says: &[],
+        never: &[],
+        files: &[("s.csv", ",\"'=2+3\",")],
+    },
+    Reliability {
+        entry: "reliab/mass_case_path_traversal",
+        args: &["size", "{in}", "-o", "{out}/t.xlsx", "--beam-export", "{out}/beam", "--quiet"],
+        code: 0,
+        says: &[],
+        never: &[],
+        files: &[
+            ("beam/mass_case_path_traversal-beam-x_y.csv", "node,y [m]"),
+            ("beam/mass_case_path_traversal-beam-x_y-2.bdf", "$ wingbox"),
+        ],
+    },
+];
+
+/// Every file under `dir` with its bytes, for "the folder is exactly as before".
+fn snapshot(dir: &std::path::Path) -> std::collections::BTreeMap<PathBuf, Vec<u8>> {
+    let mut out = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let bytes = std::fs::read(&p).unwrap();
+                out.insert(p, bytes);
+            }
+        }
+    }
+    out
+}
+
+/// Issue 19's inputs: each case's exit code and message, nothing written outside its output
+/// folder (a mass case named `../../x/y` included), no output at all after exit 1, and the
+/// corpus folder byte for byte as before.
+#[test]
+fn reliability_corpus_entries() {
+    let dir = corpus("");
+    let before = snapshot(&dir);
+    let mut failures = Vec::new();
+    for case in RELIABILITY_CASES {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("a").join("b");
+        std::fs::create_dir_all(&out).unwrap();
+        let out_s = out.display().to_string();
+        let args: Vec<String> =
+            case.args.iter().map(|a| a.replace("{in}", case.entry).replace("{out}", &out_s)).collect();
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (code, text) = run(&args, &dir);
+        let mut wrong: Vec<String> =
+            case.says.iter().filter(|s| !text.contains(**s)).map(|s| format!("missing {s:?}")).collect();
+        wrong.extend(case.never.iter().filter(|s| text.contains(**s)).map(|s| format!("holds {s:?}")));
+        if code != case.code {
+            wrong.push(format!("exit {code}, expected {}", case.code));
+        }
+        for (file, holds) in case.files {
+            match std::fs::read(out.join(file)) {
+                Ok(bytes) if String::from_utf8_lossy(&bytes).contains(holds) => {}
+                Ok(_) => wrong.push(format!("{file} does not hold {holds:?}")),
+                Err(e) => wrong.push(format!("{file}: {e}")),
+            }
+        }
+        let written = snapshot(&out).len();
+        if case.code != 0 && written != 0 {
+            wrong.push(format!("{written} file(s) written after exit {code}"));
+        }
+        let top: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+        if top != ["a"] {
+            wrong.push(format!("written outside the output folder: {top:?}"));
+        }
+        if !wrong.is_empty() {
+            failures.push(format!("wingbox {args:?}: {}\n{text}", wrong.join("; ")));
+        }
+    }
+    assert_eq!(snapshot(&dir), before, "the corpus folder changed");
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases failed:\n{}",
+        failures.len(),
+        RELIABILITY_CASES.len(),
+        failures.join("\n")
+    );
+    let entries: Vec<String> = std::fs::read_dir(corpus("reliab"))
+        .unwrap()
+        .map(|e| format!("reliab/{}", e.unwrap().file_name().to_string_lossy()))
+        .collect();
+    let missing: Vec<&String> = entries.iter().filter(|e| !RELIABILITY_CASES.iter().any(|c| c.entry == *e)).collect();
+    assert!(missing.is_empty(), "reliab/ entries without a case: {missing:?}");
+}

@@ -859,6 +859,7 @@ fn entries() -> Vec<Entry> {
         csv_bytes,
         aero_vspaero_xflr5,
         aero_others,
+        reliability,
     ] {
         group(&mut v);
     }
@@ -931,4 +932,118 @@ fn bad_input_corpus_is_generated() {
     // the entries per folder, as tests/bad_inputs/README.md lists them
     let per_folder = |f: &str| entries().iter().filter(|(rel, _)| rel.starts_with(f)).count();
     assert_eq!([per_folder("xlsx/"), per_folder("ods/"), per_folder("csv/"), per_folder("aero/")], [49, 5, 37, 15]);
+}
+
+/// A `'static` text (the cells of the generator hold `&'static str`).
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+/// `sheets` as xlsx with every formula of cached result `NO_VALUE` stripped of its value, as a
+/// program that writes formulas without calculating them leaves it (`<c><f>2*1</f></c>`).
+fn write_xlsx_without_values(p: &Path, sheets: &[Sheet]) {
+    let tmp = p.with_extension("tmp.xlsx");
+    write_xlsx(&tmp, sheets, None);
+    let mut src = zip::ZipArchive::new(std::io::Cursor::new(std::fs::read(&tmp).unwrap())).unwrap();
+    std::fs::remove_file(&tmp).unwrap();
+    let mut parts: Vec<(String, Vec<u8>)> = Vec::new();
+    for i in 0..src.len() {
+        let mut f = src.by_index(i).unwrap();
+        let mut data = Vec::new();
+        std::io::Read::read_to_end(&mut f, &mut data).unwrap();
+        let name = String::from_utf8_lossy(f.name_raw()).into_owned();
+        if name.starts_with("xl/worksheets/sheet") {
+            // the value and the cell's type attribute that goes with it
+            let xml = String::from_utf8(data).unwrap().replace("<v>NO_VALUE</v>", "");
+            data = xml.replace(" t=\"str\"><f>", "><f>").into_bytes();
+        }
+        parts.push((name, data));
+    }
+    let refs: Vec<(&str, Vec<u8>)> = parts.iter().map(|(n, d)| (n.as_str(), d.clone())).collect();
+    write_zip(p, &refs);
+}
+
+/// `good()` with a MassCases sheet of `cases` (name, mass) and, when given, more sheets.
+fn with_mass_cases(cases: &[(&'static str, f64)], more: Vec<Sheet>) -> Vec<Sheet> {
+    use C::*;
+    let mut rows = vec![vec![S("case"), S("mass [kg]")]];
+    rows.extend(cases.iter().map(|(n, m)| vec![S(n), N(*m)]));
+    let mut s = with_sheet("MassCases", rows);
+    s.extend(more);
+    s
+}
+
+/// Issue 19 (reliability, second round): inputs that were read ambiguously, named outputs or
+/// resources badly, or got messages that missed the cause; checked by
+/// `bad_input_corpus.rs::reliability_corpus_entries`.
+fn reliability(v: &mut Vec<Entry>) {
+    use C::*;
+    let mut two_stations = good();
+    let mut lower = stations_rows();
+    lower[1][1] = N(3.0);
+    two_stations.push(("stations", lower));
+    let ods = two_stations.clone();
+    v.push(("reliab/sheets_differing_in_case.ods", Box::new(move |p: &Path| write_zip(p, &ods_bytes(&ods)))));
+    csv(v, "reliab/sheets_differing_in_case", two_stations);
+    csv(v, "reliab/y_and_eta", stations_with("eta [-]", [0.0, 0.25, 1.0]));
+    csv(
+        v,
+        "reliab/point_mass_unknown_mass_case",
+        with_sheet(
+            "PointMasses",
+            vec![vec![S("name"), S("y [m]"), S("mass [kg]"), S("cases")], vec![S("pod"), N(2.0), N(50.0), S("CRUISE")]],
+        ),
+    );
+    let formula = with_cell("Stations", 2, 1, FormulaError("2*1", "NO_VALUE"));
+    v.push(("reliab/formula_without_value.xlsx", Box::new(move |p: &Path| write_xlsx_without_values(p, &formula))));
+    let formula = with_param("vc", FormulaError("50*2", "NO_VALUE"));
+    v.push((
+        "reliab/formula_without_value_parameter.xlsx",
+        Box::new(move |p: &Path| write_xlsx_without_values(p, &formula)),
+    ));
+    csv(v, "reliab/long_name", with_mass_cases(&[(leak("x".repeat(40_000)), 5000.0)], vec![]));
+    reliability_sizes(v);
+    reliability_names(v);
+}
+
+/// Runs too large for their outputs, and a long list of names in a message.
+fn reliability_sizes(v: &mut Vec<Entry>) {
+    use C::*;
+    // 20 mass cases × 100 altitudes: a 2 kB input whose V-n SVG would be 250 MB
+    let altitudes: Vec<String> = (0..100).map(|i| (i * 100).to_string()).collect();
+    let mut many = with_param("altitudes", S(leak(format!("\"{}\"", altitudes.join(", ")))));
+    let cases: Vec<(&'static str, f64)> = (0..20).map(|i| (leak(format!("M{i}")), 5000.0 - 100.0 * i as f64)).collect();
+    many.push(("MassCases", {
+        let mut rows = vec![vec![S("case"), S("mass [kg]")]];
+        rows.extend(cases.iter().map(|(n, m)| vec![S(n), N(*m)]));
+        rows
+    }));
+    csv(v, "reliab/many_mass_cases", many);
+    let names: Vec<(&'static str, f64)> = (0..2000).map(|i| (leak(format!("m{i}")), 4000.0)).collect();
+    let load_cases = (
+        "LoadCases",
+        vec![vec![S("case"), S("mass_case"), S("n [-]"), S("v [m/s]")], vec![S("pull"), S("NOPE"), N(2.5), N(80.0)]],
+    );
+    csv(v, "reliab/unknown_mass_case_long_list", with_mass_cases(&names, vec![load_cases]));
+}
+
+/// Names from the input that reach a terminal, a CSV cell or a file name.
+fn reliability_names(v: &mut Vec<Entry>) {
+    use C::*;
+    csv(v, "reliab/control_characters", with_param("name", S("Bad\u{1b}]0;owned\u{7}\u{1b}[2J\u{9b}31m")));
+    let mut formulas = with_param("cases", S("explicit"));
+    formulas.push((
+        "LoadCases",
+        vec![vec![S("case"), S("mass_case"), S("n [-]"), S("v [m/s]")], vec![S("=2+3"), S("MTOW"), N(2.5), N(80.0)]],
+    ));
+    formulas.push((
+        "PointMasses",
+        vec![
+            vec![S("name"), S("y [m]"), S("mass [kg]")],
+            vec![S("=1+2"), N(2.0), N(50.0)],
+            vec![S("@SUM(A1)"), N(3.0), N(20.0)],
+        ],
+    ));
+    csv(v, "reliab/formula_like_names", formulas);
+    csv(v, "reliab/mass_case_path_traversal", with_mass_cases(&[("../../x/y", 5000.0), ("x/y", 4000.0)], vec![]));
 }

@@ -43,16 +43,18 @@ fn main() {
         }
     };
     let code = match commands::run(cli) {
-        Ok(code) => code,
+        Ok(code) => match terminal::failure() {
+            Some(failure) => {
+                eprintln!("error: {failure}");
+                1
+            }
+            None => code,
+        },
         Err(e) => {
             eprintln!("error: {e}");
             exit_code(&e)
         }
     };
-    if let Some(failure) = terminal::failure() {
-        eprintln!("error: {failure}");
-        std::process::exit(1);
-    }
     std::process::exit(code);
 }
 

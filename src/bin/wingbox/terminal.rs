@@ -21,8 +21,8 @@ pub enum Stream {
 
 static OUT_CLOSED: AtomicBool = AtomicBool::new(false);
 static ERR_CLOSED: AtomicBool = AtomicBool::new(false);
-/// The first failure to write, as a message.
-static FAILURE: Mutex<Option<String>> = Mutex::new(None);
+/// The first failure to write: the stream's name and the error.
+static FAILURE: Mutex<Option<(&'static str, String)>> = Mutex::new(None);
 
 /// Write `args` to `stream`, escaped ([`escape_controls`]) and flushed.
 pub fn write(stream: Stream, args: std::fmt::Arguments<'_>) {
@@ -50,14 +50,16 @@ pub fn write(stream: Stream, args: std::fmt::Arguments<'_>) {
         if e.kind() != std::io::ErrorKind::BrokenPipe {
             let name = if stream == Stream::Out { "standard output" } else { "standard error" };
             let mut f = FAILURE.lock().unwrap_or_else(|p| p.into_inner());
-            f.get_or_insert_with(|| format!("{name}: cannot write: {e}"));
+            f.get_or_insert_with(|| (name, e.to_string()));
         }
     }
 }
 
-/// The first failure to write standard output or error (not EPIPE), if any.
-pub fn failure() -> Option<String> {
-    FAILURE.lock().unwrap_or_else(|p| p.into_inner()).clone()
+/// The first failure to write standard output or error (not EPIPE), if any, as an output
+/// error naming the stream.
+pub fn failure() -> Option<wingbox::Error> {
+    let f = FAILURE.lock().unwrap_or_else(|p| p.into_inner()).clone();
+    f.map(|(path, message)| wingbox::Error::Output { path: path.into(), message })
 }
 
 /// Whether a character may reach a terminal as it is: not a C0 or C1 control character or DEL

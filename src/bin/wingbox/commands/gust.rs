@@ -32,7 +32,6 @@ pub fn run(input: &Path, output: Option<&Path>, force: bool) -> Result<i32> {
     let svg = wingbox::report::gust_svg::gust_svg(&studies).map_err(|e| output_error(e.to_string()))?;
     let mut staging = plan.begin();
     staging.write(id, svg.as_bytes())?;
-    staging.commit()?;
     print!("{}", wingbox::report::tables::gust_table(&studies));
     if matrix_method == GustMethod::Pratt {
         println!("note: gust_method = pratt: the tuned gust is shown for comparison; the load-case matrix keeps Pratt gusts only");
@@ -41,5 +40,6 @@ pub fn run(input: &Path, output: Option<&Path>, force: bool) -> Result<i32> {
         println!("warning: {w}");
     }
     println!("wrote {}", out.display());
+    super::commit_after_printing(staging)?;
     Ok(0)
 }

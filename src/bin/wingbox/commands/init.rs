@@ -19,7 +19,7 @@ pub fn run(output: &Path) -> Result<i32> {
         .map_err(|e| Error::Output { path: output.display().to_string(), message: e.to_string() })?;
     let mut staging = plan.begin();
     staging.write(id, &bytes)?;
-    staging.commit()?;
     println!("wrote the input template {}", output.display());
+    super::commit_after_printing(staging)?;
     Ok(0)
 }

@@ -12,7 +12,18 @@ pub mod validate;
 pub mod vn;
 
 use crate::cli::{Cli, Command};
-use wingbox::error::Result;
+use wingbox::error::{Error, Result};
+use wingbox::report::output_plan::Staging;
+
+/// Rename the outputs of a run once what it printed about them is out: when standard output or
+/// error could not be written (a full disk; not a closed pipe), nothing is renamed and the run
+/// fails, so that exit 1 always leaves the folder as it was.
+pub fn commit_after_printing(staging: Staging) -> Result<Vec<std::path::PathBuf>> {
+    if let Some(Error::Output { path, message }) = crate::terminal::failure() {
+        return Err(Error::Output { path, message: format!("{message}; nothing written") });
+    }
+    staging.commit()
+}
 
 /// Run a parsed command line; returns the process exit code for a successful run
 /// (0, or 2 when `--check-design` finds a negative margin).

@@ -93,6 +93,26 @@ fn plan_outputs(opts: &SizeOptions, bundle: &wingbox::input::InputBundle) -> Res
     Ok(SizeOutputs { plan, workbook, json, beam })
 }
 
+/// Refuse, before anything is computed, a workbook whose V-n sheet could not hold the diagrams
+/// of the input (a block of chart-data columns per mass case and altitude).
+fn check_workbook_columns(outputs: &SizeOutputs, ac: &wingbox::model::Aircraft, method: MethodKind) -> Result<()> {
+    let (m, a) = (ac.mass_cases.len(), ac.altitudes_m.len().max(1));
+    let most = capacity::vn_sheet_max_diagrams();
+    match outputs.workbook {
+        Some(id) if method == MethodKind::Standard && m * a > most => Err(Error::Output {
+            path: outputs.plan.path(id).display().to_string(),
+            message: format!(
+                "{} V-n diagrams ({m} mass cases × {a} altitudes): the V-n sheet of the workbook holds the chart data of \
+                 at most {most} diagrams in Excel's {} columns; use fewer mass cases or altitudes, or --no-workbook \
+                 with --json",
+                m * a,
+                capacity::MAX_SHEET_COLUMNS
+            ),
+        }),
+        _ => Ok(()),
+    }
+}
+
 /// The case limit of the planned outputs: the Loads sheet's rows, the JSON's size.
 fn case_limit(outputs: &SizeOutputs, stations: usize) -> Option<CaseLimit> {
     let mut limit: Option<CaseLimit> = None;
@@ -121,26 +141,27 @@ fn case_limit(outputs: &SizeOutputs, stations: usize) -> Option<CaseLimit> {
     limit
 }
 
-/// Write every planned output to its temporary file, then rename them all together; returns
-/// the files written.
-fn write_outputs(opts: &SizeOptions, outputs: SizeOutputs, run: &SizingRun) -> Result<Vec<String>> {
+/// Write every planned output to its temporary file (renamed together by
+/// [`super::commit_after_printing`]); returns them and their paths.
+fn stage_outputs(opts: &SizeOptions, outputs: SizeOutputs, run: &SizingRun) -> Result<(Staging, Vec<String>)> {
     let input_name = opts.input.display().to_string();
-    let paths: Vec<PathBuf> = outputs.plan.paths().iter().map(|p| p.to_path_buf()).collect();
-    let output_error = |i: usize, message: String| Error::Output { path: paths[i].display().to_string(), message };
+    let paths: Vec<String> = outputs.plan.paths().iter().map(|p| p.display().to_string()).collect();
     let mut staging = outputs.plan.begin();
+    let output_error =
+        |s: &Staging, id: OutputId, message: String| Error::Output { path: s.path(id).display().to_string(), message };
     if let Some(id) = outputs.workbook {
-        let book = report::workbook_bytes(run, &input_name, false).map_err(|e| output_error(0, e.to_string()))?;
+        let book =
+            report::workbook_bytes(run, &input_name, false).map_err(|e| output_error(&staging, id, e.to_string()))?;
         staging.write(id, &book)?;
     }
     if let Some(id) = outputs.json {
-        let text = report::json::document_text(run).map_err(|e| output_error(0, e.to_string()))?;
+        let text = report::json::document_text(run).map_err(|e| output_error(&staging, id, e.to_string()))?;
         staging.write(id, text.as_bytes())?;
     }
     if let (SizingRun::Standard(r), false) = (run, outputs.beam.is_empty()) {
         write_beam_exports(&mut staging, &outputs.beam, r)?;
     }
-    let written = staging.commit()?;
-    Ok(written.iter().map(|p| p.display().to_string()).collect())
+    Ok((staging, paths))
 }
 
 /// The condensed beam of each mass case as CSV (stations, point masses) and NASTRAN bulk data.
@@ -204,12 +225,14 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
     };
     let analysis_opts = analysis_options(&opts, method)?;
     let outputs = plan_outputs(&opts, &bundle)?;
+    check_workbook_columns(&outputs, &bundle.aircraft, method)?;
     let limit = case_limit(&outputs, bundle.aircraft.stations.len());
     let run = analysis::size_within(&bundle.aircraft, &analysis_opts, limit.as_ref())?;
-    let written = write_outputs(&opts, outputs, &run)?;
+    let (staging, written) = stage_outputs(&opts, outputs, &run)?;
     if !opts.quiet {
         print!("{}", report::summary_text(&run, &opts.input.display().to_string(), &written));
     }
+    super::commit_after_printing(staging)?;
     let negative_design = matches!(&run, SizingRun::Standard(r) if r.negative_design_margin());
     Ok(if opts.check_design && negative_design { 2 } else { 0 })
 }

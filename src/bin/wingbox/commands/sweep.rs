@@ -165,7 +165,6 @@ pub fn run(opts: SweepOptions) -> Result<i32> {
             s
         }
     };
-    staging.commit()?;
     let run_s = t_run.elapsed().as_secs_f64();
     pb.finish_and_clear();
     if !opts.quiet {
@@ -199,6 +198,7 @@ pub fn run(opts: SweepOptions) -> Result<i32> {
         );
         println!("wrote: {}", out.display());
     }
+    super::commit_after_printing(staging)?;
     Ok(0)
 }
 
@@ -230,9 +230,9 @@ fn merge(opts: &SweepOptions) -> Result<i32> {
     }
     let mut staging = plan.begin();
     let rows = output::merge(inputs, staging.file(id)?).map_err(|e| output_error(&out, e))?;
-    staging.commit()?;
     if !opts.quiet {
         println!("merged {} shard file(s): {rows} variants in order\nwrote: {}", opts.merge.len(), out.display());
     }
+    super::commit_after_printing(staging)?;
     Ok(0)
 }

@@ -30,11 +30,11 @@ pub fn run(input: &Path, output: Option<&Path>, force: bool) -> Result<i32> {
     let svg = wingbox::report::vn_svg::vn_svg_grid(&env.diagrams, columns).map_err(|e| output_error(e.to_string()))?;
     let mut staging = plan.begin();
     staging.write(id, svg.as_bytes())?;
-    staging.commit()?;
     print!("{}", wingbox::report::tables::vn_table(&env.diagrams));
     for w in &env.warnings {
         println!("warning: {w}");
     }
     println!("wrote {}", out.display());
+    super::commit_after_printing(staging)?;
     Ok(0)
 }
