@@ -6,7 +6,9 @@
 //!   trailing edge → upper surface → leading edge → lower surface → trailing edge.
 //! - **Lednicer**: a name line, `NU NL` (two numbers > 1, e.g. `61.0 61.0`), then the upper
 //!   surface LE → TE (NU points) and the lower surface LE → TE (NL points), blank lines between.
-//! - **OpenVSP `.af`** (`FileAirfoil::ReadVspAirfoil`): `DEMO GEOM AIRFOIL FILE`, the name, the
+//! - **OpenVSP `.af`** (`FileAirfoil::ReadVspAirfoil`): a first line holding `AIRFOIL FILE`
+//!   (OpenVSP's `FileAirfoil::ReadFile` test: `DEMO GEOM AIRFOIL FILE`, `TNR1208 GEOM AIRFOIL
+//!   FILE`), the name, the
 //!   symmetry flag (`0 Sym Flag …`), `NU Num Pnts Upper`, `NL Num Pnts Lower`, then the upper
 //!   and lower surfaces LE → TE (only the upper one when the flag is 1; the lower is its mirror).
 //!
@@ -66,6 +68,9 @@ pub struct SparDepths {
     pub t_c_rear: f64,
     /// The thickness scale applied: `t_c / t_c_max(airfoil)`, or 1.
     pub thickness_scale: f64,
+    /// Mean depth of the contour between the spars, (1/(x_r − x_f)) ∫ t(x) dx · c · scale \[m\]:
+    /// the outer-mould-line depth the covers follow (docs/method.md §6.2).
+    pub mean_box_depth_m: f64,
 }
 
 /// A point with the line it came from.
@@ -101,7 +106,7 @@ pub fn read_airfoil(bytes: &[u8], file: &str) -> Result<Airfoil, InputError> {
         let t = tokens(l);
         t.len() == 2 && t.iter().all(|x| parse_number(x).is_some())
     };
-    if first.trim().starts_with("DEMO GEOM AIRFOIL FILE") {
+    if first.contains("AIRFOIL FILE") {
         // OpenVSP .af
         let get = |k: usize| content.get(k).copied();
         let (name_n, name) =
@@ -276,6 +281,20 @@ impl Airfoil {
         }
         best
     }
+    /// Mean thickness t/c of the section between `x0` and `x1` (x/c), by the trapezoid rule on
+    /// 400 intervals of the interpolated contour (its error is below 1e-5 of t for the
+    /// sections of the samples, against 4000 intervals).
+    pub fn mean_thickness_between(&self, x0: f64, x1: f64) -> Option<f64> {
+        const N: usize = 400;
+        let h = (x1 - x0) / N as f64;
+        let mut sum = 0.0;
+        for k in 0..=N {
+            let t = self.thickness_at(x0 + h * k as f64)?;
+            sum += if k == 0 || k == N { 0.5 * t } else { t };
+        }
+        Some(sum / N as f64)
+    }
+
     /// Spar depths at a station of chord `chord_m` with spars at `front_x_c`, `rear_x_c`:
     /// `h = t(x/c) · chord`, multiplied by `t_c / t_c_max(airfoil)` when a station thickness
     /// ratio `t_c` is given (the section scaled in thickness). Errors say which spar is off
@@ -303,12 +322,14 @@ impl Airfoil {
             }
             None => 1.0,
         };
+        let mean = self.mean_thickness_between(front_x_c, rear_x_c).unwrap_or(0.5 * (t_front + t_rear));
         Ok(SparDepths {
             h_front_m: t_front * chord_m * scale,
             h_rear_m: t_rear * chord_m * scale,
             t_c_front: t_front,
             t_c_rear: t_rear,
             thickness_scale: scale,
+            mean_box_depth_m: mean * chord_m * scale,
         })
     }
 }

@@ -246,8 +246,9 @@ impl Reader<'_> {
         Ok(y_m)
     }
 
-    /// The front and rear spar depths \[m\] of a row of chord `chord_m`.
-    fn depths(&mut self, row: &TableRow, chord_m: f64) -> Result<(f64, f64), InputError> {
+    /// The front and rear spar depths \[m\] of a row of chord `chord_m`, and the mean contour
+    /// depth between the spars when an airfoil gives them.
+    fn depths(&mut self, row: &TableRow, chord_m: f64) -> Result<(f64, f64, Option<f64>), InputError> {
         let (t, layout) = (self.t, self.layout);
         match self.cols.depths {
             Depths::Given { front, rear } => {
@@ -255,7 +256,7 @@ impl Reader<'_> {
                 let b = t.required_number(row, rear, D::Length)?;
                 check(t, row, front, a > 0.0, || format!("expected a positive front spar depth, found {a}"))?;
                 check(t, row, rear, b > 0.0, || format!("expected a positive rear spar depth, found {b}"))?;
-                Ok((a, b))
+                Ok((a, b, None))
             }
             Depths::ThicknessRatio(c) => {
                 let r = t.required_number(row, c, D::Dimensionless)?;
@@ -265,6 +266,7 @@ impl Reader<'_> {
                 Ok((
                     r * chord_m * naca4_thickness_shape(layout.front_spar_frac),
                     r * chord_m * naca4_thickness_shape(layout.rear_spar_frac),
+                    None,
                 ))
             }
             Depths::Airfoil => self.airfoil_depths(row, chord_m),
@@ -273,7 +275,7 @@ impl Reader<'_> {
 
     /// The spar depths of a row from its airfoil (the `airfoil` cell, else the parameter),
     /// scaled to the row's t_c when given.
-    fn airfoil_depths(&mut self, row: &TableRow, chord_m: f64) -> Result<(f64, f64), InputError> {
+    fn airfoil_depths(&mut self, row: &TableRow, chord_m: f64) -> Result<(f64, f64, Option<f64>), InputError> {
         let t = self.t;
         let col = self.cols.airfoil.unwrap_or(0);
         let name = self.cols.airfoil.map(|c| t.text(row, c)).transpose()?.flatten();
@@ -294,7 +296,7 @@ impl Reader<'_> {
         let d = section
             .spar_depths(chord_m, layout.front_spar_frac, layout.rear_spar_frac, t_c)
             .map_err(|m| InputError::new(t.location(row, chord_col), m))?;
-        Ok((d.h_front_m, d.h_rear_m))
+        Ok((d.h_front_m, d.h_rear_m, Some(d.mean_box_depth_m)))
     }
 
     /// A running mass of column `c` [kg/m], ≥ 0 (0 when not given).
@@ -336,7 +338,7 @@ impl Reader<'_> {
             (Some(c), false) => t.required_number(row, c, D::Dimensionless)?,
             _ => 0.0,
         };
-        let (h_front_m, h_rear_m) = self.depths(row, chord_m)?;
+        let (h_front_m, h_rear_m, contour_depth_m) = self.depths(row, chord_m)?;
         let mut too_deep = None;
         if let (Depths::Given { .. }, Some(c)) = (self.cols.depths, self.cols.t_c) {
             if let Some(r) = t.number(row, c, D::Dimensionless)? {
@@ -358,6 +360,7 @@ impl Reader<'_> {
             x_ac_frac: self.number_or(row, self.cols.x_ac, D::Dimensionless, 0.25)?,
             h_front_m,
             h_rear_m,
+            contour_depth_m,
             mass_kg_per_m,
             x_cg_frac: self.number_or(row, self.cols.x_cg, D::Dimensionless, 0.40)?,
             nonstructural_kg_per_m,
@@ -397,4 +400,68 @@ pub(crate) fn read_stations(
         ));
     }
     Ok(out)
+}
+
+/// The stations with one at the side of body `y_sob` (0: none): the station there when one is
+/// within 1e-6 of the semi-span, else a generated one interpolated linearly between its two
+/// neighbours (every station quantity is linear between stations, docs/design.md §3). The side of
+/// body must lie between the root and the tip.
+pub(crate) fn with_side_of_body(
+    mut stations: Vec<Station>,
+    y_sob: f64,
+    at: Location,
+) -> Result<Vec<Station>, InputError> {
+    let (Some(first), Some(last)) = (stations.first(), stations.last()) else { return Ok(stations) };
+    if y_sob == 0.0 {
+        return Ok(stations);
+    }
+    let tol = 1e-6 * last.y_m.max(1.0);
+    if !(y_sob > first.y_m + tol && y_sob < last.y_m - tol) {
+        return Err(InputError::new(
+            at,
+            format!(
+                "side_of_body = {y_sob} m must lie between the root ({} m) and the tip ({} m) stations",
+                first.y_m, last.y_m
+            ),
+        ));
+    }
+    if stations.iter().any(|s| (s.y_m - y_sob).abs() <= tol) {
+        return Ok(stations);
+    }
+    let i = stations.partition_point(|s| s.y_m < y_sob);
+    let station = interpolated(&stations[i - 1], &stations[i], y_sob);
+    stations.insert(i, station);
+    Ok(stations)
+}
+
+/// A generated station at `y` between `a` and `b`, every quantity linear between them (an
+/// as-designed thickness only where both give it).
+fn interpolated(a: &Station, b: &Station, y: f64) -> Station {
+    let w = (y - a.y_m) / (b.y_m - a.y_m);
+    let lin = |p: f64, q: f64| p + w * (q - p);
+    let opt = |p: Option<f64>, q: Option<f64>| p.zip(q).map(|(p, q)| lin(p, q));
+    let (da, db) = (a.design, b.design);
+    Station {
+        y_m: y,
+        chord_m: lin(a.chord_m, b.chord_m),
+        x_le_m: lin(a.x_le_m, b.x_le_m),
+        cl: lin(a.cl, b.cl),
+        cm: lin(a.cm, b.cm),
+        x_ac_frac: lin(a.x_ac_frac, b.x_ac_frac),
+        h_front_m: lin(a.h_front_m, b.h_front_m),
+        h_rear_m: lin(a.h_rear_m, b.h_rear_m),
+        contour_depth_m: opt(a.contour_depth_m, b.contour_depth_m),
+        mass_kg_per_m: lin(a.mass_kg_per_m, b.mass_kg_per_m),
+        x_cg_frac: lin(a.x_cg_frac, b.x_cg_frac),
+        nonstructural_kg_per_m: lin(a.nonstructural_kg_per_m, b.nonstructural_kg_per_m),
+        design: DesignThickness {
+            t_skin_upper_m: opt(da.t_skin_upper_m, db.t_skin_upper_m),
+            t_skin_lower_m: opt(da.t_skin_lower_m, db.t_skin_lower_m),
+            t_web_front_m: opt(da.t_web_front_m, db.t_web_front_m),
+            t_web_rear_m: opt(da.t_web_rear_m, db.t_web_rear_m),
+            t_rib_m: opt(da.t_rib_m, db.t_rib_m),
+        },
+        source_row: 0,
+        kink: false,
+    }
 }

@@ -150,7 +150,7 @@ impl Param {
             inputs_unit: "",
             defined_name: false,
             sweep: match kind {
-                Kind::Number(_) => Sweep::Rebuild,
+                Kind::Number(_) | Kind::Material => Sweep::Rebuild,
                 _ => Sweep::No,
             },
             envelope: false,
@@ -395,6 +395,23 @@ pub const CATALOGUE: &[Param] = &[
     .named()
     .get(|ac| F::Number(ac.layout.reference_axis_frac)),
     Param::new(
+        "side_of_body",
+        Number(D::Length),
+        Value(0.0),
+        "spanwise position of the side of body: inboard of it the centre box carries the bending across and the side-of-body frames react shear and torque (default 0: a cantilever from the centreline)",
+    )
+    .range(Range::Between(0.0, f64::MAX, "zero or positive"))
+    .inputs("m", "Side of body y_sob: the wing is clamped there; inboard, in symmetric cases, V = T = 0 at the centreline and the centre box carries M across (docs/method.md §5.10)")
+    .get(|ac| F::Number(ac.side_of_body_m)),
+    Param::new(
+        "carry_over_lift",
+        Text,
+        Named("body"),
+        "body or wing: who carries the Stations lift inboard of the side of body (default body)",
+    )
+    .inputs("", "body (the fuselage carries the carry-over lift inboard of the side of body) or wing (the centre box does)")
+    .get(|ac| F::Text(ac.carry_over_lift.name().into())),
+    Param::new(
         "kink_angle",
         Number(D::Angle),
         Value(DEFAULT_KINK_ANGLE_RAD),
@@ -443,11 +460,26 @@ pub const CATALOGUE: &[Param] = &[
                 }
             },
         ),
-    Param::new("skin_material", Mat, Named("AL2024-T3"), "cover skin material (default AL2024-T3)").field(
-        Sweep::Sizing,
-        |ac| F::Material(ac.materials.skin.clone()),
-        |ac, v| set_material(&mut ac.materials.skin, v),
-    ),
+    // read by the builder as the default of the two covers: varying it rebuilds the model
+    Param::new("skin_material", Mat, Named("AL2024-T3"), "cover skin material of both covers (default AL2024-T3)"),
+    Param::new(
+        "upper_skin_material",
+        Mat,
+        Derived("skin_material"),
+        "upper cover skin material (default skin_material)",
+    )
+    .field(Sweep::Sizing, |ac| F::Material(ac.materials.upper_skin.clone()), |ac, v| {
+        set_material(&mut ac.materials.upper_skin, v)
+    }),
+    Param::new(
+        "lower_skin_material",
+        Mat,
+        Derived("skin_material"),
+        "lower cover skin material (default skin_material)",
+    )
+    .field(Sweep::Sizing, |ac| F::Material(ac.materials.lower_skin.clone()), |ac, v| {
+        set_material(&mut ac.materials.lower_skin, v)
+    }),
     Param::new("spar_material", Mat, Named("AL2024-T3"), "spar web material (default AL2024-T3)").field(
         Sweep::Sizing,
         |ac| F::Material(ac.materials.spar.clone()),
@@ -559,8 +591,8 @@ pub const CATALOGUE: &[Param] = &[
     Param::new(
         "aero_surface",
         Text,
-        Derived("the first surface"),
-        "surface of the aero file: number or name (default the first)",
+        Derived("the main wing: the largest surface with its mirror half, never a vertical one"),
+        "surface of the aero file: number or name (default the main wing, stated with the surfaces found)",
     ),
     Param::new("aero_half", Text, Derived("auto"), "auto, starboard or port half of the aero file (default auto)"),
     Param::new(

@@ -74,6 +74,7 @@ pub struct MaterialDoc {
     Ftu: Num,
     Fcy: Num,
     Fsu: Num,
+    basis: String,
     source: String,
 }
 
@@ -89,6 +90,7 @@ impl MaterialDoc {
             Ftu: Num(m.ftu_pa),
             Fcy: Num(m.fcy_pa),
             Fsu: Num(m.fsu_pa),
+            basis: m.basis.clone(),
             source: m.source.clone(),
         }
     }
@@ -97,7 +99,8 @@ impl MaterialDoc {
 /// The materials of each component.
 #[derive(Debug, Clone, Serialize)]
 pub struct MaterialsDoc {
-    skin: MaterialDoc,
+    upper_skin: MaterialDoc,
+    lower_skin: MaterialDoc,
     spar: MaterialDoc,
     rib: MaterialDoc,
     stringer: MaterialDoc,
@@ -161,6 +164,9 @@ pub struct AircraftDoc {
     front_spar: Num,
     rear_spar: Num,
     reference_axis: Num,
+    side_of_body: Num,
+    carry_over_lift: &'static str,
+    kink_angle: Num,
     stringer_pitch: Num,
     stringer_area: Num,
     rib_pitch: Num,
@@ -213,6 +219,9 @@ impl AircraftDoc {
             front_spar: Num(l.front_spar_frac),
             rear_spar: Num(l.rear_spar_frac),
             reference_axis: Num(l.reference_axis_frac),
+            side_of_body: Num(ac.side_of_body_m),
+            carry_over_lift: ac.carry_over_lift.name(),
+            kink_angle: Num(ac.kink_angle_rad),
             stringer_pitch: Num(st.stringer_pitch_m),
             stringer_area: Num(st.stringer_area_m2),
             rib_pitch: Num(st.rib_pitch_m),
@@ -227,7 +236,8 @@ impl AircraftDoc {
             lift_scaling: ac.lift_scaling.name(),
             cases: ac.cases_mode.name(),
             materials: MaterialsDoc {
-                skin: MaterialDoc::of(&m.skin),
+                upper_skin: MaterialDoc::of(&m.upper_skin),
+                lower_skin: MaterialDoc::of(&m.lower_skin),
                 spar: MaterialDoc::of(&m.spar),
                 rib: MaterialDoc::of(&m.rib),
                 stringer: MaterialDoc::of(&m.stringer),
@@ -273,6 +283,8 @@ pub struct StationDoc {
     h_front: Num,
     h_rear: Num,
     depth: Num,
+    depth_effective: Num,
+    contour_depth: Option<Num>,
     x_le: Num,
     x_ref: Num,
     sweep: Num,
@@ -730,7 +742,9 @@ impl<'a> StandardDocument<'a> {
                 box_width_normal: Num(sec.width_m),
                 h_front: Num(sec.h_front_m),
                 h_rear: Num(sec.h_rear_m),
-                depth: Num(sec.depth_m),
+                depth: Num(sec.spar_depth_m),
+                depth_effective: Num(sec.depth_m),
+                contour_depth: opt(st.contour_depth_m),
                 x_le: Num(st.x_le_m),
                 x_ref: Num(sec.x_ref_m),
                 sweep: Num(*sw),

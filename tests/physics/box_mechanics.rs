@@ -46,7 +46,7 @@ fn a_swept_box_is_sized_on_its_normal_section() {
             let n = sz.loads.upper[s].compression_npm;
             assert!((n - m_max / (b * cos * h)).abs() <= 1e-12 * n.max(1.0), "station {s}: N {n}");
             let (m, t) = (&sz.mass.per_span[s], sz.sized.thickness()[s]);
-            let rho = ac.materials.skin.density_kg_m3;
+            let rho = ac.materials.upper_skin.density_kg_m3;
             assert!((m.upper_skin - rho * t.skin_upper_m * b).abs() <= 1e-12 * m.upper_skin.max(1e-9));
             let webs = ac.materials.spar.density_kg_m3 * (t.web_front_m + t.web_rear_m) * h / cos;
             assert!((m.webs - webs).abs() <= 1e-12 * webs, "station {s}: webs {} vs {webs}", m.webs);
@@ -122,4 +122,77 @@ fn a_bisected_kink_would_invent_a_torque() {
     // the invented torque M_x sin 12.5° + M_y (cos 12.5° − 1): sin 12.5° = 0.2164, and here
     // M_y ≈ −0.35 M_x (the swept panel's lift acts aft of the inboard axis), so over 0.2 |M_x|
     assert!((bisector - my).abs() > 0.2 * mx.abs(), "{bisector} vs {my}");
+}
+
+/// The rectangular wing (11 stations 1 m apart, uniform cl·c, no running mass) with its side of
+/// body at y = 1 m.
+fn with_side_of_body(carry_over: wingbox::model::CarryOverLift) -> Aircraft {
+    let mut ac = rectangular_wing(11);
+    ac.side_of_body_m = 1.0;
+    ac.carry_over_lift = carry_over;
+    ac
+}
+
+#[test]
+fn the_centre_box_carries_bending_and_no_shear_or_torque_at_the_centreline() {
+    use wingbox::model::CarryOverLift;
+    // uniform running lift l over the half span of 10 m, trimmed so that 2∫l dy = n W: l = n W/20
+    // per unit n. Carry-over to the body: the wing box carries l over 1 … 10 m only, so at the
+    // side of body V = 9 l and M = 81 l/2; inboard M is constant (no load), V = T = 0.
+    let r = run(&with_side_of_body(CarryOverLift::Body));
+    let w = r.aircraft.mass_cases[0].mass_kg * wingbox::model::G0_MPS2;
+    for (c, cl) in r.result.cases.iter().zip(&r.result.loads.cases) {
+        let l = c.n_limit * w / 20.0 * r.aircraft.safety_factor;
+        let tol = 1e-9 * (l.abs() + w) * 50.0;
+        assert!((cl.v_n[1] - 9.0 * l).abs() < tol && (cl.m_nm[1] - 40.5 * l).abs() < tol, "{}", c.id);
+        assert!(cl.v_n[0].abs() < tol && cl.t_nm[0].abs() < tol, "{}: V, T at y = 0", c.id);
+        assert!((cl.m_nm[0] - cl.m_nm[1]).abs() < tol, "{}: M across the centre box", c.id);
+    }
+    // carried by the wing: inboard V(y) = −l y and M(0) = M(1) − l/2 = 40 l
+    let r = run(&with_side_of_body(CarryOverLift::Wing));
+    let (c, cl) = (&r.result.cases[0], &r.result.loads.cases[0]);
+    let l = c.n_limit * w / 20.0 * r.aircraft.safety_factor;
+    let tol = 1e-9 * (l * 50.0).abs();
+    assert!(cl.v_n[0].abs() < tol && (cl.m_nm[0] - 40.0 * l).abs() < tol && (cl.m_nm[1] - 40.5 * l).abs() < tol);
+}
+
+#[test]
+fn the_beam_is_clamped_at_the_side_of_body() {
+    use wingbox::model::CarryOverLift;
+    let ac = with_side_of_body(CarryOverLift::Body);
+    let SizingRun::Standard(r) = size(&ac, &SizeOptions::default()).unwrap() else { unreachable!() };
+    let s = r.structure.as_ref().unwrap();
+    for case in &s.statics {
+        // no deflection or twist at and inboard of the clamp, the tip deflects
+        assert!(case.solution.w_m[0] == 0.0 && case.solution.w_m[1] == 0.0 && case.solution.twist_rad[1] == 0.0);
+        assert!(case.solution.tip_deflection_m.abs() > 0.0);
+    }
+    // the beam has the 10 stations from the side of body outboard
+    assert!(s.beams.iter().all(|(_, b)| b.y_m.len() == 10 && b.y_m[0] == 0.0));
+}
+
+#[test]
+fn the_cover_lever_arm_is_the_distance_between_the_cover_centroids() {
+    // Covers on an airfoil contour of mean depth h_c = 0.30 m, sized by strength alone (a
+    // stringer pitch of 20 mm makes skin buckling irrelevant; no standard gauges, a 1 µm minimum
+    // gauge): t_upper = M/(b⊥ h Fcy), t_lower = M/(b⊥ h F_t) with F_t = min(Ftu, 1.5 Fty) and
+    // h = h_c − (t_upper + t_lower)/2, so h² − h_c h + K/(2 b⊥) = 0 with K = M (1/Fcy + 1/F_t):
+    // h = (h_c + √(h_c² − 2K/b⊥))/2 (docs/method.md §6.3).
+    let mut ac = rectangular_wing(11);
+    for st in ac.stations.iter_mut() {
+        st.contour_depth_m = Some(0.30);
+    }
+    ac.stiffening.stringer_pitch_m = 0.02;
+    ac.stiffening.stringer_area_m2 = 0.0;
+    ac.min_gauge.skin_m = 1e-6;
+    let r = run(&ac);
+    let (sec, env) = (&r.result.sizing.sections[0], &r.result.loads.envelope);
+    let mat = &ac.materials.upper_skin;
+    let f_t = mat.ftu_pa.min(1.5 * mat.fty_pa);
+    let k = env.m.max[0] * (1.0 / mat.fcy_pa + 1.0 / f_t);
+    let b = sec.width_m;
+    let h = 0.5 * (0.30 + (0.09 - 2.0 * k / b).sqrt());
+    assert!(env.m.min[0].abs() < 0.5 * env.m.max[0], "the down-bending does not size the covers here");
+    assert!((sec.depth_m - h).abs() < 1e-12, "{} vs {h}", sec.depth_m);
+    assert!(sec.spar_depth_m == 0.24 && sec.enclosed_area_m2 == b * sec.depth_m);
 }

@@ -10,14 +10,22 @@
 mod common;
 
 mod aero_file;
+mod aero_fit;
 mod aircraft_files;
 mod bad_input_corpus;
+mod bad_input_exports;
+mod bad_input_exports_cases;
 mod bad_input_generate;
 mod bad_input_model;
+mod export_fixtures;
 mod import_airfoil;
 mod import_avl;
 mod import_degengeom;
 mod import_dispatch;
+mod import_exports;
+mod import_folder;
 mod import_fuzz;
+mod import_surfaces;
+mod import_vsp3;
 mod import_vspaero;
 mod import_xflr5;

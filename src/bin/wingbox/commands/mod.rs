@@ -86,9 +86,7 @@ pub fn run(cli: Cli) -> Result<i32> {
         Command::Validate { input } => validate::run(&input),
         Command::Init { output } => init::run(&output),
         Command::Quirks => quirks::run(),
-        Command::Import { input, case, surface, half, length_unit, output } => {
-            import::run(&import::ImportOptions { input, case, surface, half, length_unit, output })
-        }
+        Command::Import(args) => import::run(&args),
         Command::Convert { input, output, force } => convert::run(&input, &output, force),
         Command::Vn { input, output, force } => vn::run(&input, output.as_deref(), force),
         Command::Diff { a, b, rel_tol, abs_tol, sheet, max, no_formulas } => {

@@ -167,7 +167,7 @@ fn stage_outputs(opts: &SizeOptions, outputs: SizeOutputs, run: &SizingRun) -> R
 /// The condensed beam of each mass case as CSV (stations, point masses) and NASTRAN bulk data.
 fn write_beam_exports(staging: &mut Staging, files: &[(String, [OutputId; 3])], run: &StandardRun) -> Result<()> {
     use wingbox::report::beam_export::{beam_csv, nastran_bulk_data, point_masses_csv, NastranOptions};
-    let skin = &run.aircraft.materials.skin;
+    let skin = &run.aircraft.materials.upper_skin;
     let opts = NastranOptions { e_ref_pa: skin.e_pa, g_ref_pa: skin.g_pa, ..NastranOptions::default() };
     let beams: Vec<&(String, wingbox::beam::BeamModel)> = run.structure.iter().flat_map(|s| &s.beams).collect();
     for (name, ids) in files {
