@@ -71,6 +71,11 @@ pub struct ImportArgs {
     /// Output: a .csv file (one sheet), or an .xlsx workbook, new or existing (default: print CSV).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
+    /// Replace an existing CSV file that is not an output of wingbox (an imported sheet carries
+    /// no mark: it is an input the user may have edited); never an input. An existing workbook
+    /// needs no --force: only its Stations sheet is replaced.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// The library's options from the command line's.

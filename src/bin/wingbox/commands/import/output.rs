@@ -3,13 +3,16 @@
 //! workbook, into which only the import's sheets are written (the Stations sheet replaced, the
 //! others added) and every other part is kept byte for byte.
 
-use std::path::Path;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 
 use wingbox::error::{Error, Result};
 use wingbox::input::exports::Imported;
 use wingbox::input::table::Cell;
 use wingbox::input::SheetSet;
+use wingbox::report::files::AtomicFile;
 use wingbox::report::input_workbook::{sheets_workbook, template_sheets};
+use wingbox::report::output_plan::{Format, OutputPlan, RunInputs, Staging};
 use wingbox::report::xlsx_merge::merge_sheets;
 
 use super::ImportArgs;
@@ -17,24 +20,23 @@ use super::ImportArgs;
 /// The sheets an import may replace in an existing workbook (issue 19: only Stations).
 const REPLACEABLE: [&str; 1] = ["Stations"];
 
-/// CSV text of a grid.
+/// CSV text of a grid: RFC 4180 quoting, and text from the exports (part and body names of a
+/// BOM or a JSON, case names) guarded against formula injection (`report::csv_safe`, OWASP: a
+/// text cell beginning with `=`, `+`, `-`, `@`, tab or CR prefixed with `'`), since a
+/// spreadsheet opens this sheet as well as wingbox.
 pub fn grid_csv(grid: &[Vec<Cell>]) -> String {
     let mut out = String::new();
     for row in grid {
         let cells: Vec<String> = row
             .iter()
             .map(|c| match c {
-                Cell::Text(s) if s.contains(',') || s.contains('"') || s.contains('\n') => {
-                    format!("\"{}\"", s.replace('"', "\"\""))
-                }
                 Cell::Text(s) => s.clone(),
                 Cell::Number(v) => format!("{v}"),
                 Cell::Bool(b) => format!("{b}"),
                 _ => String::new(),
             })
             .collect();
-        out.push_str(&cells.join(","));
-        out.push('\n');
+        out.push_str(&wingbox::report::csv_safe::record(&cells));
     }
     out
 }
@@ -59,14 +61,15 @@ pub(super) fn write(a: &ImportArgs, imp: &Imported) -> Result<i32> {
         return Ok(0);
     };
     let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-    let mut inputs: Vec<&Path> = vec![a.input.as_path()];
-    if let Some(p) = &a.planform {
-        inputs.push(p.as_path());
-    }
     let display = out.display().to_string();
-    let bytes = match ext.as_str() {
+    let mut named: Vec<PathBuf> = Vec::new();
+    if let Some(p) = &a.planform {
+        named.push(p.clone());
+    }
+    let inputs = RunInputs::of(&a.input, &named);
+    let staged = match ext.as_str() {
         "csv" => match imp.sheets.as_slice() {
-            [(_, grid)] => grid_csv(grid).into_bytes(),
+            [(_, grid)] => Staged::plan(inputs, a.force, out, Format::Csv, grid_csv(grid).as_bytes())?,
             many => {
                 let names: Vec<&str> = many.iter().map(|(n, _)| n.as_str()).collect();
                 return Err(Error::Usage(format!(
@@ -90,22 +93,61 @@ pub(super) fn write(a: &ImportArgs, imp: &Imported) -> Result<i32> {
                     v.name, v.value, v.note
                 ));
             }
-            bytes
+            let input_paths: Vec<&Path> = std::iter::once(a.input.as_path()).chain(a.planform.as_deref()).collect();
+            let mut file = AtomicFile::create(out, &input_paths)?;
+            file.write_all(&bytes).map_err(|e| Error::Output { path: display.clone(), message: e.to_string() })?;
+            Staged::Merged(file)
         }
-        "xlsx" => new_workbook(imp, &display)?,
+        "xlsx" => Staged::plan(inputs, a.force, out, Format::Workbook, &new_workbook(imp, &display)?)?,
         other => {
             return Err(Error::Usage(format!(
                 "-o {display}: expected a .csv file or an .xlsx workbook, found '.{other}'"
             )))
         }
     };
-    wingbox::report::files::write_atomic(out, &bytes, &inputs)?;
     for r in &report {
         println!("{r}");
     }
     let names: Vec<&str> = imp.sheets.iter().map(|(n, _)| n.as_str()).collect();
     println!("wrote {display} ({})", names.join(", "));
+    staged.commit()?;
     Ok(0)
+}
+
+/// The output of an import, written to its temporary file and renamed only once the report
+/// is printed (`super::super::commit_after_printing`): a run that exits 1 leaves the folder as
+/// it was.
+enum Staged {
+    /// A CSV sheet or a new workbook, through the output plan (not an input, the extension of
+    /// its format, an existing file replaced only when wingbox wrote it or with `--force`).
+    Planned(Staging),
+    /// An existing workbook with the import's sheets merged in (the user's own workbook: only
+    /// its Stations sheet replaced, so no `--force`).
+    Merged(AtomicFile),
+}
+
+impl Staged {
+    /// Plan `out` (checked against `inputs`) and write `bytes` to its temporary file.
+    fn plan(inputs: RunInputs, force: bool, out: &Path, format: Format, bytes: &[u8]) -> Result<Staged> {
+        let mut plan = OutputPlan::new(inputs, force);
+        let id = plan.add(out, format, "-o")?;
+        let mut staging = plan.begin();
+        staging.write(id, bytes)?;
+        Ok(Staged::Planned(staging))
+    }
+
+    /// Rename the output over its destination, unless standard output or error failed.
+    fn commit(self) -> Result<()> {
+        match self {
+            Staged::Planned(staging) => super::super::commit_after_printing(staging).map(|_| ()),
+            Staged::Merged(file) => {
+                if let Some(Error::Output { path, message }) = crate::terminal::failure() {
+                    return Err(Error::Output { path, message: format!("{message}; nothing written") });
+                }
+                file.commit()
+            }
+        }
+    }
 }
 
 /// The sheets of the existing workbook the import may replace: Stations, and any other sheet
@@ -147,4 +189,24 @@ fn new_workbook(imp: &Imported, display: &str) -> Result<Vec<u8>> {
     sheets.extend(imp.sheets.iter().cloned());
     sheets_workbook(&SheetSet::from_grids(display, sheets))
         .map_err(|e| Error::Output { path: display.to_string(), message: e.to_string() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn imported_text_is_quoted_and_guarded() {
+        let t = |s: &str| Cell::Text(s.to_string());
+        let grid = vec![
+            vec![t("name"), t("mass [kg]"), t("note")],
+            vec![t("=HYPERLINK(\"x\")"), Cell::Number(-2.5), t("a, b")],
+            vec![t("@SUM(A1)"), Cell::Number(1.0), Cell::Empty],
+            vec![t("-1e3"), Cell::Bool(true), t("line\nbreak")],
+        ];
+        assert_eq!(
+            grid_csv(&grid),
+            "name,mass [kg],note\n\"'=HYPERLINK(\"\"x\"\")\",-2.5,\"a, b\"\n\"'@SUM(A1)\",1,\n-1e3,true,\"line\nbreak\"\n"
+        );
+    }
 }
