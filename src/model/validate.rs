@@ -69,8 +69,14 @@ fn sizes(ac: &Aircraft, o: &Origin, f: &mut Findings) {
     if n < 2 {
         f.error(o.station_row(0), format!("expected at least 2 stations (root and tip), found {n}"));
     }
-    if n > MAX_STATIONS {
-        f.error(o.station_row(0), format!("{n} stations: wingbox accepts at most {}", MAX_STATIONS));
+    // the limit is on the stations a user gives (the reader refuses a Stations sheet of more
+    // rows): the sections wingbox adds are not counted, the second section of each kink
+    // (`split_kinks`, at most one per interior station) and the side-of-body station (inserted
+    // when the sheet has none there), so an input of exactly MAX_STATIONS rows is accepted
+    let side_of_body = usize::from(ac.side_of_body_m > 0.0 && n > 0 && ac.cantilever_root() > 0);
+    let given = ac.stations.iter().filter(|s| !s.kink).count().saturating_sub(side_of_body);
+    if given > MAX_STATIONS {
+        f.error(o.station_row(0), format!("{given} stations: wingbox accepts at most {}", MAX_STATIONS));
     }
     for (what, count, sheet) in [
         ("point masses", ac.point_masses.len(), "PointMasses"),

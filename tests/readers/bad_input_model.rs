@@ -248,6 +248,29 @@ fn sizes_that_would_exhaust_memory_are_refused() {
     assert!(e.contains("load cases × 60000 stations") && e.contains("more than wingbox analyses"), "{e}");
 }
 
+/// The station limit counts the stations given, not the sections wingbox adds: the second
+/// section of a kink (`model::split_kinks`) and the side-of-body station. 100 000 stations with
+/// a kink and a side of body between two of them (100 002 sections, as Baruna-1 refined to
+/// 100 000 stations gives) are accepted; 100 001 stations are not.
+#[test]
+fn the_station_limit_counts_the_stations_given() {
+    let added = |n: usize| {
+        let mut ac = example::rectangular_wing(n);
+        let copy = wingbox::model::Station { kink: true, ..ac.stations[n / 2].clone() };
+        ac.stations.insert(n / 2 + 1, copy);
+        let (a, b) = (&ac.stations[1], &ac.stations[2]);
+        let sob = wingbox::model::Station { y_m: 0.5 * (a.y_m + b.y_m), ..a.clone() };
+        ac.side_of_body_m = sob.y_m;
+        ac.stations.insert(2, sob);
+        ac
+    };
+    let ac = added(wingbox::model::limits::MAX_STATIONS);
+    assert_eq!(ac.stations.len(), 100_002);
+    assert!(validate(&ac, &Origin::default()).is_ok(), "{}", err(&ac));
+    let e = err(&added(100_001));
+    assert!(e.contains("100001 stations: wingbox accepts at most 100000"), "{e}");
+}
+
 #[test]
 fn envelope_speed_order() {
     let mut ac = base();
