@@ -20,6 +20,7 @@ mod robustness_fuzz_regressions;
 mod robustness_limits;
 mod robustness_outputs;
 mod robustness_properties;
+mod robustness_resources;
 mod sweep_cli;
 mod sweep_shortcuts;
 mod thesis_golden;

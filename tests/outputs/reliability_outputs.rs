@@ -13,7 +13,7 @@ use crate::common::cli::{run_in as wingbox, BIN};
 use crate::common::workspace::baruna as workspace;
 
 /// Every file under `dir` (recursively) with its bytes.
-fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
+pub(crate) fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
     let mut out = BTreeMap::new();
     let mut stack = vec![dir.to_path_buf()];
     while let Some(d) = stack.pop() {
@@ -73,6 +73,18 @@ fn no_output_overwrites_an_input_or_another_output() {
         airfoil_named(ws.path(), ext);
         refused(ws.path(), &args, &format!("refusing to overwrite the input file ./airfoils/ms317.{ext}"));
     }
+    // sweep --merge: its output is none of the shards it reads (each a wingbox output)
+    for k in ["0/2", "1/2"] {
+        let out = format!("s{}.csv", &k[..1]);
+        let (code, text) =
+            wingbox(&["sweep", "baruna.xlsx", "--vary", "rib_pitch=0.5,0.6", "--shard", k, "-o", &out, "--quiet"], p);
+        assert_eq!(code, 0, "{text}");
+    }
+    refused(
+        p,
+        &["sweep", "--merge", "s0.csv", "s1.csv", "-o", "s1.csv", "--quiet", "--force"],
+        "refusing to overwrite the input file s1.csv",
+    );
     refused(
         p,
         &["size", "baruna.xlsx", "-o", "r.xlsx", "--json", "r.xlsx", "--quiet"],
@@ -233,6 +245,20 @@ fn standard_output_failures() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr)
         .contains("error: standard output: cannot write output: No space left on device"));
+    // standard error on a full disk: the error cannot be shown, but the exit code is still 1
+    // (no panic, 101), and a run that succeeds with nothing for standard error still succeeds
+    let full = std::fs::File::create("/dev/full").unwrap();
+    let out = Command::new(BIN).args(["validate", "missing.xlsx"]).current_dir(p).stderr(full).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let full = std::fs::File::create("/dev/full").unwrap();
+    let out = Command::new(BIN)
+        .args(["size", "baruna.xlsx", "-o", "e.xlsx", "--quiet"])
+        .current_dir(p)
+        .stderr(full)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(p.join("e.xlsx").exists());
     // a closed pipe: quiet, the run completes
     let mut child = Command::new(BIN)
         .args(["size", "baruna.xlsx", "-o", "piped.xlsx"])
@@ -330,4 +356,47 @@ fn twenty_thousand_stations() {
         assert!(rel("beam_mass") < 1e-9, "{f} vs {c}");
         assert!(rel("bending") < 0.01 && rel("torsion") < 0.01, "{f} vs {c}");
     }
+}
+
+/// `wingbox import -o`: a CSV sheet that is not a wingbox output (an imported Stations sheet
+/// carries no mark, and the user may have edited it) is replaced only with `--force`; the
+/// output is renamed only once the report is printed, so standard output on a full disk is
+/// exit 1 with nothing written; an existing workbook takes the import without `--force`
+/// (only its Stations sheet is replaced, `readers::import_folder`).
+#[cfg(target_os = "linux")]
+#[test]
+fn import_never_replaces_a_users_file() {
+    let ws = workspace();
+    let p = ws.path();
+    std::fs::copy(crate::common::samples::path("openvsp_hershey.vsp3"), p.join("hershey.vsp3")).unwrap();
+    std::fs::write(p.join("notes.csv"), b"my,own,notes\n").unwrap();
+    refused(
+        p,
+        &["import", "hershey.vsp3", "-o", "notes.csv"],
+        "notes.csv: cannot write output: the file exists and is not an output of wingbox (no wingbox mark in it): \
+         refusing to replace it; add --force",
+    );
+    refused(p, &["import", "hershey.vsp3", "-o", "hershey.vsp3"], "expected a .csv file or an .xlsx workbook");
+    std::fs::create_dir(p.join("exports")).unwrap();
+    std::fs::copy(p.join("hershey.vsp3"), p.join("exports/hershey.vsp3")).unwrap();
+    refused(
+        p,
+        &["import", "exports", "-o", "exports/Stations.csv", "--force"],
+        "refusing to write into the input folder exports",
+    );
+    let before = snapshot(p);
+    let full = std::fs::File::create("/dev/full").unwrap();
+    let out = Command::new(BIN)
+        .args(["import", "hershey.vsp3", "-o", "new.csv"])
+        .current_dir(p)
+        .stdout(full)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("error: standard output: cannot write output: No space left on device"), "{stderr}");
+    assert_eq!(snapshot(p), before, "import on a full standard output wrote a file");
+    let (code, text) = wingbox(&["import", "hershey.vsp3", "-o", "notes.csv", "--force"], p);
+    assert_eq!(code, 0, "{text}");
+    assert!(std::fs::read_to_string(p.join("notes.csv")).unwrap().starts_with("y [m],chord [m],"));
 }

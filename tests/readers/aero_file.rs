@@ -144,3 +144,34 @@ fn airfoil_parameter_gives_the_spar_depths() {
     let e = wingbox::input::read_input(&bad).unwrap_err().to_string();
     assert!(e.contains("Aircraft.csv: Aircraft!B") && e.contains("cannot read the airfoil file"), "{e}");
 }
+
+/// Issue 19: no output of `size` or `vn` replaces the aero file a cell names, whatever name and
+/// option (`-o`, `--json`, `vn -o`, with `--force`): refused before anything is written, the
+/// file and the folder as they were.
+#[test]
+fn no_output_replaces_the_aero_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = "jarc99_valcs1_vlm_v6.lod";
+    let aero = dir.path().join(file);
+    std::fs::copy(sample(file), &aero).unwrap();
+    let ac = aircraft_with(dir.path(), &planform(5.0, 1.0, 21), &format!("span,10,m\naero_file,{file},\n"));
+    let (ac_s, aero_s) = (ac.to_str().unwrap(), aero.to_str().unwrap());
+    let before = std::fs::read(&aero).unwrap();
+    let names = || {
+        let mut n: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+        n.sort();
+        n
+    };
+    let listed = names();
+    for args in [
+        vec!["size", ac_s, "-o", aero_s, "--force"],
+        vec!["size", ac_s, "--no-workbook", "--json", aero_s, "--force"],
+        vec!["vn", ac_s, "-o", aero_s, "--force"],
+    ] {
+        let (code, _, err) = wingbox(&args);
+        assert_eq!(code, 1, "{args:?}: {err}");
+        assert!(err.contains(&format!("refusing to overwrite the input file {aero_s}")), "{args:?}: {err}");
+        assert_eq!(std::fs::read(&aero).unwrap(), before, "{args:?}");
+        assert_eq!(names(), listed, "{args:?}");
+    }
+}

@@ -374,6 +374,14 @@ const RELIABILITY_CASES: &[Reliability] = &[
         files: &[],
     },
     Reliability {
+        entry: "reliab/long_name.ods",
+        args: &["size", "{in}", "-o", "{out}/a.xlsx", "--quiet"],
+        code: 1,
+        says: &["reliab/long_name.ods: MassCases!A2: the cell holds 40000 characters of text; a spreadsheet cell holds at most 32767"],
+        never: &[],
+        files: &[],
+    },
+    Reliability {
         entry: "reliab/many_mass_cases",
         args: &["vn", "{in}", "-o", "{out}/vn.svg"],
         code: 1,

@@ -1022,7 +1022,11 @@ fn reliability(v: &mut Vec<Entry>) {
         "reliab/formula_without_value_parameter.xlsx",
         Box::new(move |p: &Path| write_xlsx_without_values(p, &formula)),
     ));
-    csv(v, "reliab/long_name", with_mass_cases(&[(leak("x".repeat(40_000)), 5000.0)], vec![]));
+    let long = with_mass_cases(&[(leak("x".repeat(40_000)), 5000.0)], vec![]);
+    let long_ods = long.clone();
+    csv(v, "reliab/long_name", long);
+    // the same cell in a workbook: refused at the cell by the workbook reader
+    v.push(("reliab/long_name.ods", Box::new(move |p: &Path| write_zip(p, &ods_bytes(&long_ods)))));
     reliability_sizes(v);
     reliability_names(v);
 }
