@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `wingbox size` on N-station copies of Baruna-1 (issue 19 item 3: cost linear in stations):
-# wall time and peak memory (max RSS) of the whole process, from GNU time -v, REPEATS runs
-# each, median (and min–max) reported.
+# wall time, CPU time (user + system) and peak memory (max RSS) of the whole process, from GNU
+# time -v, REPEATS runs each, median (and min–max) reported. On a shared machine the CPU time
+# is the steadier figure.
 #
 # For each N (default 1000 10000 100000), scripts/refine_stations.py writes a copy of
 # aircraft/baruna with N stations (the 42 original ones kept, the rest spaced evenly in y, every
@@ -37,8 +38,8 @@ REPORT=$OUT/report.md
   echo
   echo "$(date -u +%FT%TZ), $(git rev-parse --short HEAD), $(nproc) cores, load before: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo
-  echo "| stations | run | exit | wall median [s] | wall min–max [s] | peak RSS median [MB] | RSS min–max [MB] |"
-  echo "|---:|---|---:|---:|---:|---:|---:|"
+  echo "| stations | run | exit | wall median [s] | wall min–max [s] | CPU median [s] | peak RSS median [MB] | RSS min–max [MB] |"
+  echo "|---:|---|---:|---:|---:|---:|---:|---:|"
 } >"$REPORT"
 
 # median of the numbers on standard input
@@ -55,7 +56,7 @@ for n in $STATIONS; do
       json) args=(size baruna --no-workbook --json out.json --force) ;;
       full) args=(size baruna -o out.xlsx --json out.json --force) ;;
     esac
-    walls=() rss=() code=0
+    walls=() cpus=() rss=() code=0
     for r in $(seq "$REPEATS"); do
       rm -f "$work/out.json" "$work/out.xlsx"
       set +e
@@ -65,17 +66,20 @@ for n in $STATIONS; do
       wall=$(grep 'Elapsed (wall clock)' "$work/$mode.err" | awk '{print $NF}' |
         awk -F: '{ if (NF == 3) print $1*3600 + $2*60 + $3; else print $1*60 + $2 }')
       kb=$(grep 'Maximum resident set size' "$work/$mode.err" | awk '{print $NF}')
+      cpu=$(grep -E '(User|System) time \(seconds\)' "$work/$mode.err" | awk '{s += $NF} END {print s}')
       walls+=("$wall")
+      cpus+=("$cpu")
       rss+=("$(awk -v k="$kb" 'BEGIN {printf "%.1f", k / 1024}')")
-      echo "N=$n $mode run $r: exit $code, ${wall} s, $kb kB" >&2
+      echo "N=$n $mode run $r: exit $code, ${wall} s wall, ${cpu} s CPU, $kb kB" >&2
     done
     wm=$(printf '%s\n' "${walls[@]}" | median)
     wr="$(printf '%s\n' "${walls[@]}" | sort -g | head -1)–$(printf '%s\n' "${walls[@]}" | sort -g | tail -1)"
+    cm=$(printf '%s\n' "${cpus[@]}" | median)
     rm_=$(printf '%s\n' "${rss[@]}" | median)
     rr="$(printf '%s\n' "${rss[@]}" | sort -g | head -1)–$(printf '%s\n' "${rss[@]}" | sort -g | tail -1)"
-    echo "| $n | $mode | $code | $wm | $wr | $rm_ | $rr |" >>"$REPORT"
+    echo "| $n | $mode | $code | $wm | $wr | $cm | $rm_ | $rr |" >>"$REPORT"
     if [ "$code" != 0 ]; then
-      echo "|  | ↳ | | $(grep -m1 '^error' "$work/$mode.err" | cut -c1-400 | tr '|' '/') | | | |" >>"$REPORT"
+      echo "|  | ↳ | | $(grep -m1 '^error' "$work/$mode.err" | cut -c1-400 | tr '|' '/') | | | | |" >>"$REPORT"
     fi
   done
   rm -f "$work/out.json" "$work/out.xlsx"
