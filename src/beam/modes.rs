@@ -159,8 +159,8 @@ pub fn modal_analysis(model: &BeamModel, mass: MassFormulation) -> Result<ModalS
 /// documentation): time and memory linear in the number of nodes. The frequencies equal those
 /// of [`modal_analysis`] to rounding.
 ///
-/// Errors: as [`modal_analysis`], and [`BeamError::NotConverged`] or
-/// [`BeamError::MissedModes`] when the iteration fails.
+/// Errors: as [`modal_analysis`], [`BeamError::NoMass`] when no free degree of freedom has
+/// mass, and [`BeamError::NotConverged`] when the iteration does not converge.
 ///
 /// ```
 /// use wingbox::beam::{lowest_modes, MassFormulation, UniformBeam};
