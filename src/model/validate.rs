@@ -69,8 +69,14 @@ fn sizes(ac: &Aircraft, o: &Origin, f: &mut Findings) {
     if n < 2 {
         f.error(o.station_row(0), format!("expected at least 2 stations (root and tip), found {n}"));
     }
-    if n > MAX_STATIONS {
-        f.error(o.station_row(0), format!("{n} stations: wingbox accepts at most {}", MAX_STATIONS));
+    // the limit is on the stations a user gives (the reader refuses a Stations sheet of more
+    // rows): the sections wingbox adds are not counted, the second section of each kink
+    // (`split_kinks`, at most one per interior station) and the side-of-body station (inserted
+    // when the sheet has none there), so an input of exactly MAX_STATIONS rows is accepted
+    let side_of_body = usize::from(ac.side_of_body_m > 0.0 && n > 0 && ac.cantilever_root() > 0);
+    let given = ac.stations.iter().filter(|s| !s.kink).count().saturating_sub(side_of_body);
+    if given > MAX_STATIONS {
+        f.error(o.station_row(0), format!("{given} stations: wingbox accepts at most {}", MAX_STATIONS));
     }
     for (what, count, sheet) in [
         ("point masses", ac.point_masses.len(), "PointMasses"),
@@ -90,6 +96,18 @@ fn sizes(ac: &Aircraft, o: &Origin, f: &mut Findings) {
     }
     if ac.mass_cases.is_empty() {
         f.error(o.sheet("MassCases"), "the aircraft has no mass case");
+    }
+    let diagrams = ac.mass_cases.len().saturating_mul(ac.altitudes_m.len().max(1));
+    if diagrams > MAX_DIAGRAMS {
+        f.error_hint(
+            o.parameter("altitudes"),
+            format!(
+                "{} mass cases × {} altitudes = {diagrams} V-n diagrams: wingbox builds at most {MAX_DIAGRAMS}",
+                ac.mass_cases.len(),
+                ac.altitudes_m.len().max(1)
+            ),
+            "use fewer mass cases or altitudes",
+        );
     }
     let cases = generated_case_estimate(ac).saturating_add(ac.explicit_cases.len());
     if cases.saturating_mul(n) > MAX_CASE_STATIONS {

@@ -1,7 +1,9 @@
 //! Outputs: the annotated workbook, JSON, terminal summary and SVG plots.
 
 pub mod beam_export;
+pub mod capacity;
 pub(crate) mod charts;
+pub mod csv_safe;
 pub mod diff;
 pub mod files;
 pub mod formulas;
@@ -9,6 +11,7 @@ pub mod gust_svg;
 pub mod input_workbook;
 pub mod json;
 pub(crate) mod method_sheet;
+pub mod output_plan;
 pub mod sheet;
 pub(crate) mod sizing_sheet;
 pub(crate) mod stiffness_sheet;
