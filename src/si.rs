@@ -62,6 +62,8 @@ pub enum Dimension {
     Frequency,
     /// m/s²
     Acceleration,
+    /// kg m² (a mass moment of inertia)
+    MassInertia,
 }
 
 impl Dimension {
@@ -85,6 +87,7 @@ impl Dimension {
             Dimension::Time => "s",
             Dimension::Frequency => "Hz",
             Dimension::Acceleration => "m/s2",
+            Dimension::MassInertia => "kg m2",
         }
     }
     /// A word for messages ("a length").
@@ -107,6 +110,7 @@ impl Dimension {
             Dimension::Time => "a time",
             Dimension::Frequency => "a frequency",
             Dimension::Acceleration => "an acceleration",
+            Dimension::MassInertia => "a mass moment of inertia",
         }
     }
 }

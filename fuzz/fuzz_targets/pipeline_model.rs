@@ -134,6 +134,7 @@ pub fn model(u: &mut Unstructured) -> Result<wingbox::model::Aircraft> {
                 y_m: y0 + (y1 - y0) * num(u, 0.0, 1.0)?,
                 x_m: num(u, 0.0, 20.0)?,
                 mass_kg: num(u, 0.0, 0.2 * ac.mtow_kg.abs().min(1e9))?,
+                pitch_inertia_kgm2: 0.0,
                 cases: None,
             })
         })

@@ -107,16 +107,10 @@ pub fn analyse(ac: &Aircraft, r: &StandardResult) -> Result<StructureResult> {
         });
     }
 
-    // static cases at limit load: 1 g at MTOW (the heaviest mass case) and the case of the
-    // largest root up-bending moment
+    // static cases at limit load: 1 g at MTOW (the heaviest mass case, with the most wing fuel
+    // among those of that mass) and the case of the largest root up-bending moment
     let mut statics = Vec::new();
-    let heaviest = ac
-        .mass_cases
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.mass_kg.total_cmp(&b.1.mass_kg))
-        .map(|(i, _)| i)
-        .unwrap_or(0);
+    let heaviest = crate::model::heaviest_fuel_mass_case(&ac.tanks, &ac.mass_cases).unwrap_or(0);
     let one_g = LoadCase {
         id: format!("1g-{}", ac.mass_cases[heaviest].name),
         mass_case: heaviest,

@@ -110,6 +110,9 @@ pub struct RunningMass {
     pub fuel_kg_per_m: Vec<f64>,
     /// Combined centre of gravity aft of the reference axis \[m\].
     pub x_cg_offset_m: Vec<f64>,
+    /// Pitch inertia per metre of axis about the combined centre of gravity
+    /// ([`section_pitch_inertia_kgm2_per_m`]) [kg m²/m].
+    pub pitch_inertia_kgm2_per_m: Vec<f64>,
 }
 
 /// Length of the beam (along `s`) and of the span (along `y`) that each node stands for: half
@@ -143,31 +146,66 @@ pub fn running_mass(ac: &Aircraft, sections: &[BoxSection], mc: &MassCase) -> Ru
     let structure: Vec<f64> = (0..n).map(|i| ac.stations[i].mass_kg_per_m * along_span[i] / along_axis[i]).collect();
     let fuel: Vec<f64> = fuel_station_masses_kg(ac, mc).iter().zip(&along_axis).map(|(m, l)| m / l).collect();
     let box_centroid = 0.5 * (ac.layout.front_spar_frac + ac.layout.rear_spar_frac);
-    let x_cg_offset_m = (0..n)
-        .map(|i| {
-            let st = &ac.stations[i];
-            let x_struct = st.x_le_m + st.x_cg_frac * st.chord_m - sections[i].x_ref_m;
-            let x_fuel = st.x_le_m + box_centroid * st.chord_m - sections[i].x_ref_m;
-            let m = structure[i] + fuel[i];
-            if m > 0.0 {
-                (structure[i] * x_struct + fuel[i] * x_fuel) / m
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    RunningMass { structure_kg_per_m: structure, fuel_kg_per_m: fuel, x_cg_offset_m }
+    let mut x_cg_offset_m = vec![0.0; n];
+    let mut pitch_inertia_kgm2_per_m = vec![0.0; n];
+    for i in 0..n {
+        let st = &ac.stations[i];
+        let x_struct = st.x_le_m + st.x_cg_frac * st.chord_m - sections[i].x_ref_m;
+        let x_fuel = st.x_le_m + box_centroid * st.chord_m - sections[i].x_ref_m;
+        let m = structure[i] + fuel[i];
+        let e = if m > 0.0 { (structure[i] * x_struct + fuel[i] * x_fuel) / m } else { 0.0 };
+        x_cg_offset_m[i] = e;
+        let fuel_part = SectionMass {
+            kg_per_m: fuel[i],
+            offset_m: x_fuel,
+            own_inertia_kgm2_per_kg: box_fuel_gyration_m2(ac.layout.box_width_m(st.chord_m), mean_depth_m(st)),
+        };
+        let structure_part = SectionMass {
+            kg_per_m: structure[i],
+            offset_m: x_struct,
+            own_inertia_kgm2_per_kg: st.chord_m * st.chord_m / 12.0,
+        };
+        pitch_inertia_kgm2_per_m[i] = section_pitch_inertia_kgm2_per_m(&[structure_part, fuel_part], e);
+    }
+    RunningMass { structure_kg_per_m: structure, fuel_kg_per_m: fuel, x_cg_offset_m, pitch_inertia_kgm2_per_m }
 }
 
-/// Pitch inertia per unit span about the section's own cg, taken as that of mass spread
-/// uniformly over the chord: m′ c²/12 [kg m²/m] (an assumption: no section mass data).
-pub fn section_pitch_inertia_kgm2_per_m(mass_kg_per_m: f64, chord_m: f64) -> f64 {
-    mass_kg_per_m * chord_m * chord_m / 12.0
+/// Mean of a station's front and rear spar depths \[m\] (the depth of the fuel's box, as the
+/// loads' fuel law b·h uses it, docs/method.md §5.2).
+fn mean_depth_m(st: &crate::model::Station) -> f64 {
+    0.5 * (st.h_front_m + st.h_rear_m)
+}
+
+/// One part of a section's running mass: mass per metre, its centre of gravity aft of the
+/// axis, and its own pitch inertia per unit mass about that cg (radius of gyration squared).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionMass {
+    /// Mass per metre \[kg/m\].
+    pub kg_per_m: f64,
+    /// Centre of gravity aft of the reference axis \[m\].
+    pub offset_m: f64,
+    /// Pitch inertia about its own cg per kg \[m²\].
+    pub own_inertia_kgm2_per_kg: f64,
+}
+
+/// r² = (b² + h²)/12 \[m²\]: the pitch radius of gyration squared of fuel filling the box
+/// section, a uniform b × h rectangle (polar moment of a rectangle about its centroid,
+/// I = m (b² + h²)/12; Meriam & Kraige, *Engineering Mechanics: Dynamics*, table D/4).
+pub fn box_fuel_gyration_m2(box_width_m: f64, depth_m: f64) -> f64 {
+    (box_width_m * box_width_m + depth_m * depth_m) / 12.0
+}
+
+/// Pitch inertia per metre about the combined cg at `cg_offset_m` (docs/method.md §10.3), by
+/// the parallel-axis theorem over the parts: I = Σ m_p (r_p² + (e_p − e)²) [kg m²/m]. The
+/// structure is taken as spread uniformly over the chord (r² = c²/12: an assumption, no
+/// section mass data), the fuel as filling the box ([`box_fuel_gyration_m2`]).
+pub fn section_pitch_inertia_kgm2_per_m(parts: &[SectionMass], cg_offset_m: f64) -> f64 {
+    parts.iter().map(|p| p.kg_per_m * (p.own_inertia_kgm2_per_kg + (p.offset_m - cg_offset_m).powi(2))).sum()
 }
 
 /// The beam of mass case `mc` with the section stiffness `stiffness` at each station.
-/// Point masses keep their offsets from the reference axis; their own pitch inertia is not
-/// known and taken as zero.
+/// Point masses keep their offsets from the reference axis and their own pitch inertia
+/// (PointMasses `pitch_inertia`, default 0).
 pub fn beam_model(
     ac: &Aircraft,
     sections: &[BoxSection],
@@ -193,7 +231,7 @@ pub fn beam_model(
                 y_m: s[i - 1] + w * (s[i] - s[i - 1]),
                 x_offset_m: p.x_m - x_ref,
                 mass_kg: p.mass_kg,
-                pitch_inertia_kgm2: 0.0,
+                pitch_inertia_kgm2: p.pitch_inertia_kgm2,
             }
         })
         .collect();
@@ -204,11 +242,7 @@ pub fn beam_model(
         gj_nm2: stiffness.iter().map(|k| k.gj_nm2).collect(),
         ea_n: stiffness.iter().map(|k| k.ea_n).collect(),
         ei_edge_nm2: stiffness.iter().map(|k| k.ei_edge_nm2).collect(),
-        torsional_inertia_kgm2_per_m: mass
-            .iter()
-            .zip(&ac.stations)
-            .map(|(m, st)| section_pitch_inertia_kgm2_per_m(*m, st.chord_m))
-            .collect(),
+        torsional_inertia_kgm2_per_m: rm.pitch_inertia_kgm2_per_m,
         mass_kg_per_m: mass,
         x_cg_offset_m: rm.x_cg_offset_m,
         point_masses,
@@ -320,5 +354,57 @@ mod tests {
         // the root element's inboard half (1.5 N of the 30 N) goes straight into the clamp
         assert!((l.nodal_force_z_n[10] - 1.5).abs() < 1e-9 && (l.nodal_force_z_n[5] - 3.0).abs() < 1e-9);
         assert!((l.nodal_force_z_n.iter().sum::<f64>() - 28.5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn fuel_pitch_inertia_is_that_of_the_box_it_fills() {
+        // issue 15 item 10: fuel filling the box b × h has the pitch inertia of a uniform rectangle
+        // about its centroid, m (b² + h²)/12 (Meriam & Kraige, Dynamics, table D/4), not m c²/12;
+        // with structure at another cg the parts add by the parallel-axis theorem about the
+        // combined cg e: I = Σ m_p (r_p² + (e_p − e)²)
+        let mut ac = crate::model::example::rectangular_wing(11);
+        for st in ac.stations.iter_mut() {
+            st.mass_kg_per_m = 0.0;
+        }
+        ac.tanks.push(crate::model::FuelTank {
+            name: "t".into(),
+            y_start_m: 0.0,
+            y_end_m: 10.0,
+            capacity_kg: 500.0,
+            usable_frac: 1.0,
+        });
+        ac.mass_cases[0].fuel_fill = vec![1.0];
+        let sections = ac.sections();
+        let st = &ac.stations[5];
+        let b = ac.layout.box_width_m(st.chord_m);
+        let h = 0.5 * (st.h_front_m + st.h_rear_m);
+        let rm = running_mass(&ac, &sections, &ac.mass_cases[0]);
+        let m = rm.fuel_kg_per_m[5];
+        // uniform box: 500 kg over 10 m
+        assert!((m - 50.0).abs() < 1e-9, "{m}");
+        let fuel_only = m * (b * b + h * h) / 12.0;
+        assert!(
+            (rm.pitch_inertia_kgm2_per_m[5] / fuel_only - 1.0).abs() < 1e-12,
+            "{} vs {fuel_only}",
+            rm.pitch_inertia_kgm2_per_m[5]
+        );
+        // structure 30 kg/m at x_cg_frac: its own c²/12 and both parts' offsets from the combined cg
+        for st in ac.stations.iter_mut() {
+            st.mass_kg_per_m = 30.0;
+        }
+        let rm = running_mass(&ac, &sections, &ac.mass_cases[0]);
+        let st = &ac.stations[5];
+        let x_ref = sections[5].x_ref_m;
+        let e_s = st.x_le_m + st.x_cg_frac * st.chord_m - x_ref;
+        let e_f = st.x_le_m + 0.5 * (ac.layout.front_spar_frac + ac.layout.rear_spar_frac) * st.chord_m - x_ref;
+        let e = (30.0 * e_s + m * e_f) / (30.0 + m);
+        assert!((rm.x_cg_offset_m[5] - e).abs() < 1e-12);
+        let expected = 30.0 * (st.chord_m * st.chord_m / 12.0 + (e_s - e).powi(2))
+            + m * ((b * b + h * h) / 12.0 + (e_f - e).powi(2));
+        assert!(
+            (rm.pitch_inertia_kgm2_per_m[5] / expected - 1.0).abs() < 1e-12,
+            "{} vs {expected}",
+            rm.pitch_inertia_kgm2_per_m[5]
+        );
     }
 }

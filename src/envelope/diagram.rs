@@ -11,6 +11,7 @@
 //! computed from the state by `tuned_gust.rs`, which builds on this module; this module knows
 //! nothing of how the tuned gust is found).
 
+use super::compressibility::LiftSlope;
 use super::gust::{self, GustSpeed};
 use super::load_factors::{negative_line_n, LoadFactors};
 use super::speeds::{self, CruiseDiveSpeeds};
@@ -143,7 +144,7 @@ pub struct VnDiagram {
     /// 25.335(d) minimum; `None` for part23/custom without a given VB.
     #[serde(rename = "vb")]
     pub vb_eas_mps: Option<f64>,
-    /// Whether VB was given (only then are gust cases at VB generated, docs/method.md §3).
+    /// Whether VB was given (else it is the part25 25.335(d)(1) minimum, or there is none).
     pub vb_given: bool,
     /// The 25.335(d)(1) minimum VB [m/s EAS] (part25 only).
     #[serde(rename = "vb_min")]
@@ -166,10 +167,17 @@ pub struct VnDiagram {
     pub rho_kg_m3: f64,
     /// Density ratio σ [-].
     pub sigma: f64,
-    /// Airplane mass ratio μ [-].
+    /// Airplane mass ratio μ [-], with the lift slope a(M) at VC (each gust line has the μ of
+    /// its own speed's Mach number, docs/method.md §3.13).
     pub mu: f64,
-    /// Gust alleviation factor Kg [-].
+    /// Gust alleviation factor Kg [-] at VC.
     pub kg: f64,
+    /// Lift slope a(M) at VB's Mach number [1/rad] (docs/method.md §3.13; `None` without VB).
+    pub cl_alpha_vb: Option<f64>,
+    /// Lift slope a(M) at VC's Mach number [1/rad].
+    pub cl_alpha_vc: f64,
+    /// Lift slope a(M) at VD's Mach number [1/rad].
+    pub cl_alpha_vd: f64,
     /// Ude at VB [m/s EAS].
     #[serde(rename = "ude_vb")]
     pub ude_vb_eas_mps: Option<f64>,
@@ -276,6 +284,12 @@ pub struct PrattGusts {
     pub mu: f64,
     /// Gust alleviation factor Kg.
     pub kg: f64,
+    /// Lift slope a(M) at VB, VC, VD.
+    pub cl_alpha_vb: Option<f64>,
+    /// At VC.
+    pub cl_alpha_vc: f64,
+    /// At VD.
+    pub cl_alpha_vd: f64,
     /// Ude at VB.
     pub ude_vb: Option<f64>,
     /// Ude at VC.
@@ -370,10 +384,17 @@ impl PrattGusts {
         warnings: &mut Vec<String>,
     ) -> PrattGusts {
         let h = isa.altitude_m;
-        // Gust parameters (Pratt): μ, Kg at the density of this altitude.
-        let mu = gust::mass_ratio(weight.wing_loading_pa, isa.density_kg_m3, ac.mac_m, ac.cl_alpha_per_rad);
+        // Gust parameters (Pratt): μ, Kg at the density of this altitude, with the lift slope
+        // a(M) at each speed's Mach number (docs/method.md §3.13; 25.321(b)).
+        let slope = LiftSlope::of(ac);
+        let mu_at =
+            |v: f64| gust::mass_ratio(weight.wing_loading_pa, isa.density_kg_m3, ac.mac_m, slope.at_speed(v, isa));
+        let dn = |ude: f64, v: f64| {
+            let kg = gust::alleviation_factor(mu_at(v));
+            gust::delta_n(kg, ude, v, slope.at_speed(v, isa), weight.wing_loading_pa)
+        };
+        let mu = mu_at(sp.vc);
         let kg = gust::alleviation_factor(mu);
-        let dn = |ude: f64, v: f64| gust::delta_n(kg, ude, v, ac.cl_alpha_per_rad, weight.wing_loading_pa);
         if gust::above_ude_table(h) {
             warnings.push(format!(
                 "altitude {h:.0} m is above 50 000 ft: Pratt gust velocities held at their 50 000 ft values"
@@ -395,6 +416,9 @@ impl PrattGusts {
             vb_min,
             mu,
             kg,
+            cl_alpha_vb: vb.map(|v| slope.at_speed(v, isa)),
+            cl_alpha_vc: slope.at_speed(sp.vc, isa),
+            cl_alpha_vd: slope.at_speed(sp.vd, isa),
             ude_vb,
             ude_vc,
             ude_vd,
@@ -508,6 +532,9 @@ impl VnDiagram {
             sigma: isa.sigma,
             mu: g.mu,
             kg: g.kg,
+            cl_alpha_vb: g.cl_alpha_vb,
+            cl_alpha_vc: g.cl_alpha_vc,
+            cl_alpha_vd: g.cl_alpha_vd,
             ude_vb_eas_mps: g.ude_vb,
             ude_vc_eas_mps: g.ude_vc,
             ude_vd_eas_mps: g.ude_vd,

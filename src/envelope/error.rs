@@ -52,6 +52,26 @@ pub enum EnvelopeError {
         /// The value given.
         n_neg: f64,
     },
+    /// A design speed at or above Mach 1 at one of the altitudes: the subsonic lift slope
+    /// (Prandtl–Glauert, DATCOM) of the gust formulas cannot be computed there.
+    #[error(
+        "{speed} = {v_eas_mps:.2} m/s EAS at {altitude_m:.0} m is Mach {mach:.3}: the subsonic lift slope of the \
+         gust cases (Prandtl–Glauert, DATCOM; docs/method.md §3.13) has no value at Mach 1 or above; give {limit} \
+         (14 CFR 25.335(a)(3), (b): the design Mach number limits the speed at altitude), lower the speed or the \
+         altitudes, or set compressibility = none"
+    )]
+    Supersonic {
+        /// `VC` or `VD`.
+        speed: &'static str,
+        /// The speed after its Mach limitation [m/s EAS].
+        v_eas_mps: f64,
+        /// Altitude \[m\].
+        altitude_m: f64,
+        /// Its Mach number [-].
+        mach: f64,
+        /// The parameter that would limit it (`mc` or `md`).
+        limit: &'static str,
+    },
     /// No mass case.
     #[error("the aircraft has no mass case")]
     NoMassCases,

@@ -3,7 +3,7 @@
 //! differing only elsewhere (spar positions, safety factor, stringers, materials) builds the
 //! envelope, and its tuned-gust search, once.
 
-use crate::model::{Aircraft, GustMethod, MassCase, Regulation, SpeedInputs};
+use crate::model::{Aircraft, Compressibility, GustMethod, MassCase, Regulation, SpeedInputs};
 
 /// Every field of [`Aircraft`] that [`super::build`] reads (in `load_factors`, `speeds`,
 /// `diagram`, `gust`, `tuned_gust` and `matrix`). A new field read by the envelope stage must
@@ -27,6 +27,11 @@ pub struct EnvelopeInputs {
     n_neg: Option<f64>,
     gust_method: GustMethod,
     mass_cases: Vec<MassCase>,
+    /// The lift slope's Mach dependence: `compressibility`, the span (aspect ratio) and the
+    /// half-chord sweep of the stations (docs/method.md §3.13).
+    compressibility: Compressibility,
+    span_m: f64,
+    tan_sweep_half_chord: f64,
 }
 
 impl EnvelopeInputs {
@@ -49,6 +54,9 @@ impl EnvelopeInputs {
             n_neg: ac.n_neg,
             gust_method: ac.gust_method,
             mass_cases: ac.mass_cases.clone(),
+            compressibility: ac.compressibility,
+            span_m: ac.span_m,
+            tan_sweep_half_chord: super::compressibility::half_chord_sweep_tan(&ac.stations),
         }
     }
 }

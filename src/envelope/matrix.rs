@@ -10,7 +10,7 @@
 //! | `NHAA` | corner H | n_neg at the negative stall corner | `Nhaa` |
 //! | `NLAA` | corner F | n_neg at VC | `Nlaa` |
 //! | `NLAA-VD` | corner E | negative factor at VD (0 part25/normal/custom, −1 utility/acrobatic) | `Nlaa` |
-//! | `GUST+VB`, `GUST-VB` | only when VB is given | 1 ± Δn at VB | `GustPositive`/`GustNegative` |
+//! | `GUST+VB`, `GUST-VB` | whenever the diagram has a VB: given, or derived for part25 (25.335(d)) | 1 ± Δn(66 ft/s) at VB | `GustPositive`/`GustNegative` |
 //! | `GUST+VC`, `GUST-VC` | | 1 ± Δn at VC | |
 //! | `GUST+VD`, `GUST-VD` | | 1 ± Δn at VD | |
 //! | `GUST-TUNED+VC`, `GUST-TUNED-VC` | `gust_method` tuned-discrete or both | 1 ± Δn_tuned at VC (25.341(a)) | `TunedGustPositive`/`TunedGustNegative` |
@@ -74,9 +74,6 @@ pub fn generated_cases(ac: &Aircraft, diagrams: &[VnDiagram]) -> Vec<LoadCase> {
         // Pratt cases also stand in when a tuned gust could not be computed (a warning says so).
         if ac.gust_method.pratt() || d.tuned_vc.is_none() || d.tuned_vd.is_none() {
             for g in d.gust_lines() {
-                if g.speed == super::gust::GustSpeed::Vb && !d.vb_given {
-                    continue;
-                }
                 let s = g.speed.name();
                 push(&format!("GUST+{s}"), g.v_eas_mps, 1.0 + g.delta_n, CaseKind::GustPositive);
                 push(&format!("GUST-{s}"), g.v_eas_mps, 1.0 - g.delta_n, CaseKind::GustNegative);

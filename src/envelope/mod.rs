@@ -10,6 +10,7 @@
 //! | `load_factors.rs` | n_pos, n_neg, the negative branch (25.337, 23.337, 23.333(b)) |
 //! | `speeds.rs` | VS1, VA, VB, VC, VD, minimums and checks, Mach limits (25.335, 23.335) |
 //! | `gust.rs` | Ude and Uref versus altitude, μ, Kg, Δn (Pratt; 25.341) |
+//! | `compressibility.rs` | Mach of a condition, lift slope a(M): Prandtl–Glauert, DATCOM/Helmbold (25.321(b)) |
 //! | `diagram.rs` | [`VnDiagram`]: one mass case at one altitude, corners and outlines |
 //! | `tuned_gust.rs` | 25.341(a) tuned discrete gust of a diagram's state: Uds, Fg, unsteady plunge response, H search |
 //! | `matrix.rs` | [`generated_cases`]: case ids and order |
@@ -31,6 +32,7 @@
 //! ```
 
 mod checks;
+pub mod compressibility;
 mod diagram;
 mod error;
 pub mod gust;
@@ -92,6 +94,7 @@ fn build_with(ac: &Aircraft, tuned_gusts: bool) -> Result<Envelope, EnvelopeErro
     let speeds = speeds::cruise_dive_speeds(ac, &mut warnings)?;
     let shared = diagram::AircraftLevel { load_factors, speeds, cl_min_abs };
     let altitudes = accepted_altitudes(ac, &mut warnings)?;
+    compressibility::check_mach_numbers(ac, &speeds, &altitudes, &mut warnings)?;
     for (i, m) in ac.mass_cases.iter().enumerate() {
         if ac.mass_cases[..i].iter().any(|o| o.name == m.name) {
             warnings.push(format!("mass case name {:?} repeats: case ids will repeat", m.name));

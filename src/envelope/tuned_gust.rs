@@ -195,14 +195,17 @@ impl DiscreteGustSetup {
         speed: GustSpeed,
     ) -> Result<GustEncounter, TunedGustError> {
         let d: GustConditions = d.into();
+        let isa = IsaState::at(d.altitude_m)?;
+        let v_eas_mps = d.speed_eas_mps(speed);
         Ok(GustEncounter {
             code: self.code,
             mass_kg: d.mass_kg,
             s_ref_m2: ac.s_ref_m2,
             mac_m: ac.mac_m,
-            cl_alpha_per_rad: ac.cl_alpha_per_rad,
-            isa: IsaState::at(d.altitude_m)?,
-            v_eas_mps: d.speed_eas_mps(speed),
+            // the lift slope at this speed's Mach number (docs/method.md §3.13; 25.321(b))
+            cl_alpha_per_rad: super::compressibility::LiftSlope::of(ac).at_speed(v_eas_mps, &isa),
+            isa,
+            v_eas_mps,
             uref_eas_mps: self.code.uref_eas_mps(speed, d.altitude_m),
             fg: self.alleviation.fg_at(d.altitude_m),
             lift_growth: self.lift_growth,

@@ -15,9 +15,9 @@ use crate::model::interpolate_station;
 use crate::model::{
     builtin_material, builtin_materials, default_cl_alpha_per_rad,
     material::{material_key, BASES},
-    Aircraft, BoxLayout, BucklingCoefficients, CarryOverLift, CasesMode, ComponentGauges, ComponentMaterials, FuelTank,
-    GustMethod, LiftScaling, LoadCaseSpec, MachinedPlate, MassCase, Material, MethodKind, PointMass, Regulation,
-    SpeedInputs, StandardGauges, Station, Stiffening,
+    Aircraft, BoxLayout, BucklingCoefficients, CarryOverLift, CasesMode, ComponentGauges, ComponentMaterials,
+    Compressibility, FuelTank, GustMethod, LiftScaling, LoadCaseSpec, MachinedPlate, MassCase, Material, MethodKind,
+    PointMass, Regulation, SpeedInputs, StandardGauges, Station, Stiffening,
 };
 
 pub use crate::model::limits::MAX_STATIONS;
@@ -76,6 +76,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
     let method = choice(&p, &at, "method", MethodKind::parse, MethodKind::Standard)?;
     let cases_mode = choice(&p, &at, "cases", CasesMode::parse, CasesMode::Generated)?;
     let gust_method = choice(&p, &at, "gust_method", GustMethod::parse, GustMethod::default_for(regulation))?;
+    let compressibility = choice(&p, &at, "compressibility", Compressibility::parse, Compressibility::Datcom)?;
     let side_of_body_m = p.value("side_of_body", &at)?;
     let carry_over_lift = choice(&p, &at, "carry_over_lift", CarryOverLift::parse, CarryOverLift::Body)?;
     let kink_angle_rad = p.value("kink_angle", &at)?;
@@ -127,6 +128,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         method,
         cases_mode,
         gust_method,
+        compressibility,
         side_of_body_m,
         carry_over_lift,
         kink_angle_rad,
@@ -503,7 +505,19 @@ fn read_tanks(t: &Table, y_root: f64, y_tip: f64) -> Result<Vec<FuelTank>, Input
         if out.iter().any(|o| o.name.eq_ignore_ascii_case(&n)) {
             return Err(InputError::new(t.location(row, name), format!("tank '{n}' defined twice")));
         }
-        out.push(FuelTank { name: n, y_start_m: a.max(y_root), y_end_m: b.min(y_tip), capacity_kg: c, usable_frac: u });
+        let tank =
+            FuelTank { name: n, y_start_m: a.max(y_root), y_end_m: b.min(y_tip), capacity_kg: c, usable_frac: u };
+        if let Some(o) = out.iter().find(|o| o.overlaps(&tank, tol)) {
+            return Err(InputError::new(
+                t.location(row, ys),
+                format!(
+                    "tank '{}' ({a} … {b} m) overlaps tank '{}' ({} … {} m): a tank's fuel fills the box between \
+                     its ends, so two tanks cannot share a length of span (give inboard and outboard tanks end to end)",
+                    tank.name, o.name, o.y_start_m, o.y_end_m
+                ),
+            ));
+        }
+        out.push(tank);
     }
     Ok(out)
 }
@@ -519,6 +533,7 @@ fn read_point_masses(
     let ycol = t.require("y", "y [m]")?;
     let mcol = t.require("mass", "mass [kg]")?;
     let (xcol, xc_col, cases_col) = (t.find("x"), t.find("x_c"), t.find("cases"));
+    let inertia_col = t.find("pitch_inertia");
     let mut out = Vec::new();
     for row in &t.rows {
         let n = t.text(row, name)?.unwrap_or_else(|| format!("mass{}", out.len() + 1));
@@ -547,7 +562,15 @@ fn read_point_masses(
             }),
             None => None,
         };
-        out.push(PointMass { name: n, y_m: y.clamp(y_root, y_tip), x_m, mass_kg: m, cases });
+        let pitch_inertia_kgm2 = match inertia_col {
+            Some(c) => {
+                let v = t.number(row, c, D::MassInertia)?.unwrap_or(0.0);
+                check(t, row, c, v >= 0.0, || format!("expected a pitch inertia ≥ 0, found {v}"))?;
+                v
+            }
+            None => 0.0,
+        };
+        out.push(PointMass { name: n, y_m: y.clamp(y_root, y_tip), x_m, mass_kg: m, pitch_inertia_kgm2, cases });
     }
     Ok(out)
 }

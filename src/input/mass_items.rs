@@ -73,7 +73,7 @@ pub struct PlacedMass {
     pub z_m: f64,
     /// Mass \[kg\].
     pub mass_kg: f64,
-    /// Inertia about its CG \[kg m²\] (not used by the sizing).
+    /// Inertia about its CG `Ixx, Iyy, Izz, Ixy, Ixz, Iyz` \[kg m²\]; Iyy becomes the PointMasses `pitch_inertia`.
     pub inertia_kgm2: Option<[f64; 6]>,
     /// How it was placed, and from where.
     pub note: String,

@@ -59,6 +59,11 @@ pub const POINT_MASSES: &[ColumnDoc] = &[
     c("y", "m", "spanwise position"),
     c("x", "m", "chordwise cg position, aft positive (or x_c [-], fraction of the local chord)"),
     c("mass", "kg", "mass"),
+    c(
+        "pitch_inertia",
+        "kg m2",
+        "pitch inertia about its own cg, spanwise axis, for the beam's modes (optional, default 0)",
+    ),
     c("cases", "", "mass cases that carry it, comma separated (default all)"),
 ];
 

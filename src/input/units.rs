@@ -135,6 +135,11 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
         "gal" | "usgal" | "us gal" | "gallon" | "gallons" => u(Volume, US_GALLON_M3),
         "ft3" => u(Volume, FOOT_M * FOOT_M * FOOT_M),
         "in3" => u(Volume, INCH_M * INCH_M * INCH_M),
+        // mass moment of inertia
+        "kg m2" | "kgm2" | "m2 kg" => u(MassInertia, 1.0),
+        "lb ft2" | "lbm ft2" => u(MassInertia, POUND_KG * FOOT_M * FOOT_M),
+        "lb in2" | "lbm in2" => u(MassInertia, POUND_KG * INCH_M * INCH_M),
+        "slug ft2" => u(MassInertia, SLUG_KG * FOOT_M * FOOT_M),
         // density
         "kg/m3" => u(Density, 1.0),
         "g/cm3" => u(Density, 1e3),

@@ -296,15 +296,23 @@ fn random_aircraft(seed: u64) -> (Aircraft, Vec<LoadCase>) {
         },
     ];
     ac.point_masses = vec![
-        PointMass { name: "engine".into(), y_m: r.range(0.1, 0.5) * tip, x_m: -1.0, mass_kg: 900.0, cases: None },
+        PointMass {
+            name: "engine".into(),
+            y_m: r.range(0.1, 0.5) * tip,
+            x_m: -1.0,
+            mass_kg: 900.0,
+            pitch_inertia_kgm2: 0.0,
+            cases: None,
+        },
         PointMass {
             name: "on-station".into(),
             y_m: y_at(n / 3),
             x_m: 0.5,
             mass_kg: 120.0,
+            pitch_inertia_kgm2: 0.0,
             cases: Some(vec!["mzfw".into()]),
         },
-        PointMass { name: "tip".into(), y_m: tip, x_m: 1.0, mass_kg: 40.0, cases: None },
+        PointMass { name: "tip".into(), y_m: tip, x_m: 1.0, mass_kg: 40.0, pitch_inertia_kgm2: 0.0, cases: None },
     ];
     ac.mass_cases = vec![
         MassCase { name: "MTOW".into(), mass_kg: 5000.0, fuel_fill: vec![1.0, 0.5] },

@@ -243,7 +243,8 @@ pub const CATALOGUE: &[Param] = &[
     Param::new("span", Number(D::Length), Required, "full span (required)")
         .range(Range::Positive)
         .inputs("m", "Full span b")
-        .get(|ac| F::Number(ac.span_m)),
+        .get(|ac| F::Number(ac.span_m))
+        .envelope(),
     Param::new("mac", Number(D::Length), Derived("s_ref/span"), "mean chord of the gust formula (default s_ref/span)")
         .range(Range::Positive)
         .inputs("m", "Mean chord of the gust formula (default S/b)")
@@ -315,7 +316,7 @@ pub const CATALOGUE: &[Param] = &[
     Param::new(
         "vb",
         Number(D::Velocity),
-        Derived("part25: the 25.335(d)(1) minimum; others: none (VB gust cases only when given)"),
+        Derived("part25: the 25.335(d)(1) minimum; others: none (VB gust cases: part25 always, others when given)"),
         "design speed for maximum gust intensity, EAS",
     )
     .range(Range::Positive)
@@ -638,6 +639,16 @@ pub const CATALOGUE: &[Param] = &[
         Derived("both for part25, pratt otherwise"),
         "pratt, tuned-discrete or both (default both for part25, pratt otherwise)",
     )
+    .envelope(),
+    // issue 17 (load cases): new parameters in one block
+    Param::new(
+        "compressibility",
+        Text,
+        Named("datcom"),
+        "datcom (lift slope a(M) = cl_alpha × the DATCOM/Helmbold ratio with Prandtl–Glauert and the half-chord sweep, 25.321(b)) or none (a = cl_alpha at every speed)",
+    )
+    .inputs("", "datcom or none: how the gust formulas' lift slope follows the Mach number")
+    .get(|ac| F::Text(ac.compressibility.name().into()))
     .envelope(),
 ];
 

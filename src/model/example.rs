@@ -3,8 +3,9 @@
 use super::*;
 
 /// A rectangular, unswept, untapered wing with uniform section lift, no fuel, no point masses,
-/// aluminium 2024-T3 throughout, one mass case `MTOW`, no explicit load cases and Pratt gusts
-/// only (`gust_method = pratt`, so fixtures built from it keep the Pratt-only matrix).
+/// aluminium 2024-T3 throughout, one mass case `MTOW`, no explicit load cases, Pratt gusts
+/// only (`gust_method = pratt`, so fixtures built from it keep the Pratt-only matrix) and a
+/// constant lift slope (`compressibility = none`, as the published gust examples take it).
 ///
 /// `n_stations` ≥ 2 stations are spaced evenly from y = 0 to the tip. Chord 2 m, span 20 m
 /// (semi-span 10 m), S = 40 m², MTOW 5 000 kg, depth 0.24 m at both spars, stringers 0.15 m /
@@ -80,6 +81,7 @@ pub fn rectangular_wing(n_stations: usize) -> Aircraft {
         method: MethodKind::Standard,
         cases_mode: CasesMode::Generated,
         gust_method: GustMethod::Pratt,
+        compressibility: crate::model::Compressibility::None,
         side_of_body_m: 0.0,
         carry_over_lift: crate::model::CarryOverLift::Body,
         kink_angle_rad: crate::model::catalogue::DEFAULT_KINK_ANGLE_RAD,

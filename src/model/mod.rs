@@ -15,7 +15,7 @@ pub(crate) mod planform;
 pub mod validate;
 
 pub use cases::{CaseKind, LoadCase};
-pub use mass::{FuelTank, MassCase, PointMass};
+pub use mass::{half_wing_fuel_kg, heaviest_fuel_mass_case, FuelTank, MassCase, PointMass};
 pub use material::{builtin_material, builtin_materials, Material};
 pub use origin::Origin;
 pub use planform::{
@@ -231,6 +231,36 @@ impl GustMethod {
     }
 }
 
+/// How the airplane lift-curve slope follows the Mach number (Aircraft `compressibility`,
+/// docs/method.md §3.13).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Compressibility {
+    /// a(M) = cl_alpha × the DATCOM/Helmbold ratio CLα(M)/CLα(0) with Prandtl–Glauert β and
+    /// the half-chord sweep (14 CFR 25.321(b)).
+    Datcom,
+    /// a = cl_alpha at every speed (the incompressible slope).
+    None,
+}
+
+impl Compressibility {
+    /// Parse a `compressibility` value.
+    pub fn parse(s: &str) -> Option<Compressibility> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "datcom" | "helmbold" | "prandtl-glauert" => Some(Compressibility::Datcom),
+            "none" | "off" => Some(Compressibility::None),
+            _ => None,
+        }
+    }
+    /// The name used in inputs and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Compressibility::Datcom => "datcom",
+            Compressibility::None => "none",
+        }
+    }
+}
+
 /// Design speeds as given (EAS, m/s); what is not given is derived by the envelope stage.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct SpeedInputs {
@@ -429,6 +459,8 @@ pub struct Aircraft {
     pub cases_mode: CasesMode,
     /// Which gust cases join the generated matrix.
     pub gust_method: GustMethod,
+    /// How the lift-curve slope of the gust formulas follows the Mach number.
+    pub compressibility: Compressibility,
     /// Spanwise position of the side of body \[m\] (0: the wing is a cantilever from the
     /// centreline): inboard of it the centre box carries the bending across while the
     /// side-of-body frames react shear and torque (docs/method.md §5.10).

@@ -297,6 +297,26 @@ fn parameters(ac: &Aircraft, o: &Origin, f: &mut Findings) {
     speed_order(ac, o, f);
     box_layout(ac, o, f);
     planform(ac, o, f);
+    lift_scaling_of_generated_cases(ac, o, f);
+}
+
+/// `lift_scaling = as-given` takes the Stations cl as the section lift of the case itself
+/// (l = q c cl, docs/method.md §5.1): it cannot follow the load factor of a generated V-n or
+/// gust case (at +2.5 g the lift would stay that of the cl column while the inertia grows to
+/// 2.5 W, giving a negative root shear), so it is refused unless only explicit cases size the
+/// wing.
+fn lift_scaling_of_generated_cases(ac: &Aircraft, o: &Origin, f: &mut Findings) {
+    if ac.lift_scaling == crate::model::LiftScaling::AsGiven && ac.cases_mode != crate::model::CasesMode::Explicit {
+        f.error_hint(
+            o.parameter("lift_scaling"),
+            format!(
+                "lift_scaling = as-given with cases = {}: the generated V-n and gust cases need the lift trimmed to n·W \
+                 (as-given keeps the Stations cl, whatever the load factor)",
+                ac.cases_mode.name()
+            ),
+            "use lift_scaling = trim, or cases = explicit with a LoadCases sheet whose cases the cl column belongs to",
+        );
+    }
 }
 
 /// Each number a catalogue parameter sets, finite and in the catalogue's range.
@@ -571,7 +591,7 @@ fn trim_lift_shape(ac: &Aircraft, o: &Origin, f: &mut Findings) {
             f.error_hint(
                 o.station_cell(0, "cl"),
                 format!("the section lift coefficients are all but zero (mean |cl| = {}): trimmed lift cannot be scaled from them", g(abs / area)),
-                "give the cl shape (e.g. 0.5 everywhere for a uniform lift), or use lift_scaling = as-given",
+                "give the cl shape (e.g. 0.5 everywhere for a uniform lift), or use lift_scaling = as-given with cases = explicit",
             );
         } else if net.is_finite() && abs.is_finite() && !(net > MIN_NET_LIFT_FRACTION * abs) {
             f.error_hint(
@@ -582,7 +602,7 @@ fn trim_lift_shape(ac: &Aircraft, o: &Origin, f: &mut Findings) {
                     g(net),
                     g(abs)
                 ),
-                "check the signs and units of the cl column, or use lift_scaling = as-given",
+                "check the signs and units of the cl column, or use lift_scaling = as-given with cases = explicit",
             );
         }
     }
@@ -641,10 +661,22 @@ fn design_masses(ac: &Aircraft, o: &Origin, f: &mut Findings) {
     }
 }
 
-/// Each tank on the wing, long enough, with a sane capacity and usable fraction.
+/// Each tank on the wing, long enough, with a sane capacity and usable fraction, and no two
+/// tanks on one length of span (docs/method.md §5.2).
 fn tanks(ac: &Aircraft, o: &Origin, f: &mut Findings, y_root: f64, y_tip: f64) {
     let tol = 1e-9 * y_tip.abs().max(1.0);
     let fuel_sheet = o.sheet("Fuel");
+    for (i, t) in ac.tanks.iter().enumerate() {
+        if let Some(other) = ac.tanks[..i].iter().find(|other| other.overlaps(t, tol)) {
+            f.error(
+                fuel_sheet.clone(),
+                format!(
+                    "tank '{}' ({} … {} m) overlaps tank '{}' ({} … {} m): two tanks cannot share a length of span",
+                    t.name, t.y_start_m, t.y_end_m, other.name, other.y_start_m, other.y_end_m
+                ),
+            );
+        }
+    }
     for t in &ac.tanks {
         let ok = [t.y_start_m, t.y_end_m, t.capacity_kg, t.usable_frac].iter().all(|v| v.is_finite());
         if !ok {

@@ -131,6 +131,7 @@ pub struct PointMassDoc {
     y: Num,
     x: Num,
     mass: Num,
+    pitch_inertia: Num,
     cases: Option<Vec<String>>,
 }
 
@@ -266,6 +267,7 @@ impl AircraftDoc {
                     y: Num(p.y_m),
                     x: Num(p.x_m),
                     mass: Num(p.mass_kg),
+                    pitch_inertia: Num(p.pitch_inertia_kgm2),
                     cases: p.cases.clone(),
                 })
                 .collect(),
@@ -302,11 +304,14 @@ pub struct CaseDoc {
     v_eas: Num,
     altitude: Num,
     q: Num,
+    mach: Option<Num>,
+    cl_alpha: Option<Num>,
     kind: CaseKind,
 }
 
 impl CaseDoc {
     fn of(ac: &Aircraft, c: &LoadCase) -> Self {
+        let (mach, cl_alpha) = crate::envelope::compressibility::mach_and_lift_slope(ac, c.v_eas_mps, c.altitude_m);
         CaseDoc {
             id: c.id.clone(),
             mass_case: ac.mass_cases.get(c.mass_case).map(|m| m.name.clone()).unwrap_or_default(),
@@ -315,6 +320,8 @@ impl CaseDoc {
             v_eas: Num(c.v_eas_mps),
             altitude: Num(c.altitude_m),
             q: Num(c.dynamic_pressure_pa()),
+            mach: mach.map(Num),
+            cl_alpha: cl_alpha.map(Num),
             kind: c.kind,
         }
     }

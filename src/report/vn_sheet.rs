@@ -2,7 +2,8 @@
 //! of the JSON `vn` block (speeds, load factors, gust parameters, corners), the outlines a chart
 //! draws, and one native V-n chart per diagram (maneuver envelope, gust envelope, Pratt gust
 //! lines, the tuned discrete gust where computed, corners). Weight, wing loading, VS1, μ, Kg and the gust Δn are live formulas over the
-//! Inputs names `s_ref`, `mac`, `cl_alpha`, `cl_max`.
+//! Inputs names `s_ref`, `mac`, `cl_max` and the row's lift slopes a(M) at VB, VC, VD
+//! (`cl_alpha_vb`, `cl_alpha_vc`, `cl_alpha_vd`, docs/method.md §3.13).
 
 use rust_xlsxwriter::{Worksheet, XlsxError};
 
@@ -34,7 +35,7 @@ enum VnCell {
 
 /// The diagram's own columns, in sheet order (docs/design.md §6; the keys of JSON `vn`).
 #[rustfmt::skip]
-const DIAGRAM_COLUMNS: [VnColumn; 34] = [
+const DIAGRAM_COLUMNS: [VnColumn; 37] = [
     VnColumn { key: "mass_case", unit: "", format: F::General, note: "Mass case", cell: VnCell::Value(|d| d.mass_case.clone().into()) },
     VnColumn { key: "mass_case_index", unit: "-", format: F::Fixed(0), note: "Index of the mass case in the MassCases table (0 = first)", cell: VnCell::Value(|d| (d.mass_case_index as f64).into()) },
     VnColumn { key: "altitude", unit: "m", format: F::Fixed(0), note: "Geopotential altitude (ISA)", cell: VnCell::Value(|d| d.altitude_m.into()) },
@@ -61,14 +62,17 @@ const DIAGRAM_COLUMNS: [VnColumn; 34] = [
     VnColumn { key: "uref", unit: "m/s", format: F::Fixed(4), note: "25.341(a)(5)(i) reference gust velocity Uref, EAS (part25)", cell: VnCell::Value(|d| d.uref_eas_mps.into()) },
     VnColumn { key: "rho", unit: "kg/m3", format: F::Fixed(5), note: "ISA density at the altitude", cell: VnCell::Value(|d| d.rho_kg_m3.into()) },
     VnColumn { key: "sigma", unit: "-", format: F::Fixed(5), note: "Density ratio ρ/ρ0", cell: VnCell::Value(|d| d.sigma.into()) },
-    VnColumn { key: "mu", unit: "-", format: F::Fixed(4), note: "Airplane mass ratio μ = 2(W/S)/(ρ c̄ a g0) (Pratt; 25.341)", cell: VnCell::Formula("2*{wing_loading}/({rho}*mac*cl_alpha*9.80665)", |d| d.mu) },
-    VnColumn { key: "kg", unit: "-", format: F::Fixed(4), note: "Gust alleviation factor Kg = 0.88 μ/(5.3 + μ)", cell: VnCell::Formula("0.88*{mu}/(5.3+{mu})", |d| d.kg) },
+    VnColumn { key: "cl_alpha_vb", unit: "1/rad", format: F::Fixed(4), note: "Lift slope a(M) at VB's Mach number: cl_alpha × CLα(M)/CLα(0), DATCOM/Helmbold with Prandtl–Glauert β and the half-chord sweep (docs/method.md §3.13; 25.321(b))", cell: VnCell::Value(|d| d.cl_alpha_vb.into()) },
+    VnColumn { key: "cl_alpha_vc", unit: "1/rad", format: F::Fixed(4), note: "Lift slope a(M) at VC's Mach number", cell: VnCell::Value(|d| d.cl_alpha_vc.into()) },
+    VnColumn { key: "cl_alpha_vd", unit: "1/rad", format: F::Fixed(4), note: "Lift slope a(M) at VD's Mach number", cell: VnCell::Value(|d| d.cl_alpha_vd.into()) },
+    VnColumn { key: "mu", unit: "-", format: F::Fixed(4), note: "Airplane mass ratio at VC μ = 2(W/S)/(ρ c̄ a g0), a = a(M) at VC (Pratt; 25.341)", cell: VnCell::Formula("2*{wing_loading}/({rho}*mac*{cl_alpha_vc}*9.80665)", |d| d.mu) },
+    VnColumn { key: "kg", unit: "-", format: F::Fixed(4), note: "Gust alleviation factor at VC Kg = 0.88 μ/(5.3 + μ)", cell: VnCell::Formula("0.88*{mu}/(5.3+{mu})", |d| d.kg) },
     VnColumn { key: "ude_vb", unit: "m/s", format: F::Fixed(4), note: "Derived gust velocity Ude at VB, EAS: 66 ft/s to 20 000 ft, linear to 38 ft/s at 50 000 ft", cell: VnCell::Value(|d| d.ude_vb_eas_mps.into()) },
     VnColumn { key: "ude_vc", unit: "m/s", format: F::Fixed(4), note: "Ude at VC: 50 ft/s, linear to 25 ft/s at 50 000 ft", cell: VnCell::Value(|d| d.ude_vc_eas_mps.into()) },
     VnColumn { key: "ude_vd", unit: "m/s", format: F::Fixed(4), note: "Ude at VD: 25 ft/s, linear to 12.5 ft/s at 50 000 ft", cell: VnCell::Value(|d| d.ude_vd_eas_mps.into()) },
-    VnColumn { key: "dn_vb", unit: "-", format: F::Fixed(4), note: "Gust increment at VB, Δn = Kg ρ0 Ude V a/(2 W/S) (docs/far25-and-sizing.md §1.15)", cell: VnCell::FormulaWhere("{kg}*1.225*{ude_vb}*{vb}*cl_alpha/(2*{wing_loading})", |d| d.dn_vb) },
-    VnColumn { key: "dn_vc", unit: "-", format: F::Fixed(4), note: "Gust increment at VC", cell: VnCell::Formula("{kg}*1.225*{ude_vc}*{vc}*cl_alpha/(2*{wing_loading})", |d| d.dn_vc) },
-    VnColumn { key: "dn_vd", unit: "-", format: F::Fixed(4), note: "Gust increment at VD", cell: VnCell::Formula("{kg}*1.225*{ude_vd}*{vd}*cl_alpha/(2*{wing_loading})", |d| d.dn_vd) },
+    VnColumn { key: "dn_vb", unit: "-", format: F::Fixed(4), note: "Gust increment at VB, Δn = Kg ρ0 Ude V a/(2 W/S) (docs/far25-and-sizing.md §1.15)", cell: VnCell::FormulaWhere("0.88*(2*{wing_loading}/({rho}*mac*{cl_alpha_vb}*9.80665))/(5.3+2*{wing_loading}/({rho}*mac*{cl_alpha_vb}*9.80665))*1.225*{ude_vb}*{vb}*{cl_alpha_vb}/(2*{wing_loading})", |d| d.dn_vb) },
+    VnColumn { key: "dn_vc", unit: "-", format: F::Fixed(4), note: "Gust increment at VC", cell: VnCell::Formula("{kg}*1.225*{ude_vc}*{vc}*{cl_alpha_vc}/(2*{wing_loading})", |d| d.dn_vc) },
+    VnColumn { key: "dn_vd", unit: "-", format: F::Fixed(4), note: "Gust increment at VD, with μ and Kg of a(M) at VD", cell: VnCell::Formula("0.88*(2*{wing_loading}/({rho}*mac*{cl_alpha_vd}*9.80665))/(5.3+2*{wing_loading}/({rho}*mac*{cl_alpha_vd}*9.80665))*1.225*{ude_vd}*{vd}*{cl_alpha_vd}/(2*{wing_loading})", |d| d.dn_vd) },
 ];
 
 /// One tuned-gust column, written for VC and for VD (`{up}` in the note names the speed).

@@ -650,6 +650,10 @@ fn inputs_sheet(
 }
 
 fn cases_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResult) -> Result<(), XlsxError> {
+    let slope = |i: usize| {
+        let c = &r.cases[i];
+        crate::envelope::compressibility::mach_and_lift_slope(ac, c.v_eas_mps, c.altitude_m)
+    };
     let kind = |i: usize| {
         serde_json::to_value(r.cases[i].kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
     };
@@ -663,6 +667,8 @@ fn cases_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResu
         Spec::value(Column::new("altitude", "m", F::Fixed(0), "Altitude").input(), |i| r.cases[i].altitude_m.into()),
         Spec::formula(Column::new("q", "Pa", F::Grouped(1), "Dynamic pressure q = ½ ρ0 V_EAS², ρ0 = 1.225 kg/m³ (docs/design.md §3)"), "0.5*1.225*{v_eas}*{v_eas}", |i| r.cases[i].dynamic_pressure_pa()),
         Spec::value(Column::new("mass", "kg", F::Grouped(1), "Aircraft mass of the case").input(), |i| ac.mass_cases[r.cases[i].mass_case].mass_kg.into()),
+        Spec::value(Column::new("mach", "-", F::Fixed(4), "Mach number M = V_TAS/a, V_TAS = V_EAS/√σ, ISA at the case's altitude (docs/method.md §2.2)").input(), move |i| slope(i).0.into()),
+        Spec::value(Column::new("cl_alpha", "1/rad", F::Fixed(4), "Airplane lift slope a(M) = cl_alpha × CLα(M)/CLα(0), DATCOM/Helmbold 2πA/(2 + √(A²(β² + tan²Λc/2) + 4)), β = √(1 − M²) Prandtl–Glauert (14 CFR 25.321(b); docs/method.md §3.13): the slope of the case's gust formula").input(), move |i| slope(i).1.into()),
     ];
     let t = write_formula_table(ws, fm, "Cases", 0, 0, &specs, r.cases.len(), &[])?;
     ws.set_freeze_panes(1, 1)?;

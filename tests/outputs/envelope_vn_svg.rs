@@ -89,7 +89,8 @@ fn baruna_like_numbers() {
     assert!(env.warnings.iter().any(|w| w.contains("VA = 86.00") && w.contains("25.335(c)(1)")));
     // VC/VD = 151/236 = 0.640 ≤ 0.8: no 25.335(b) warning.
     assert!(!env.warnings.iter().any(|w| w.contains("0.8 VD")));
-    assert_eq!(env.cases.len(), 2 * 9);
+    // 5 corners and 6 Pratt gusts per diagram: VB (the derived 25.335(d)(1) minimum), VC, VD
+    assert_eq!(env.cases.len(), 2 * 11);
 }
 
 #[test]

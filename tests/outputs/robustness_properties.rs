@@ -27,8 +27,22 @@ fn wing(n_stations: usize, taper: f64, mass_per_span: f64, engine_kg: f64, strin
     }
     ac.stiffening.stringer_area_m2 = stringer_area_m2;
     ac.point_masses = vec![
-        PointMass { name: "engine".into(), y_m: 0.3 * semi, x_m: 0.5, mass_kg: engine_kg, cases: None },
-        PointMass { name: "tip tank".into(), y_m: semi, x_m: 3.0, mass_kg: 0.2 * engine_kg, cases: None },
+        PointMass {
+            name: "engine".into(),
+            y_m: 0.3 * semi,
+            x_m: 0.5,
+            mass_kg: engine_kg,
+            pitch_inertia_kgm2: 0.0,
+            cases: None,
+        },
+        PointMass {
+            name: "tip tank".into(),
+            y_m: semi,
+            x_m: 3.0,
+            mass_kg: 0.2 * engine_kg,
+            pitch_inertia_kgm2: 0.0,
+            cases: None,
+        },
     ];
     ac.cases_mode = CasesMode::Explicit;
     ac.explicit_cases = vec![

@@ -79,6 +79,7 @@ fn all_quirks_off_matches_standard_loads_at_the_root() {
             y_m: r.eta * semi,
             x_m: 0.0,
             mass_kg: r.engine_mass_kg,
+            pitch_inertia_kgm2: 0.0,
             cases: None,
         })
         .collect();

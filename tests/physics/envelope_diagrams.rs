@@ -6,7 +6,7 @@ use crate::common::fixtures::transport_6d;
 use crate::common::{bisect, close};
 use wingbox::atmosphere::IsaState;
 use wingbox::envelope::us_units::{mps_from_kt, FOOT_M, KNOT_MPS, POUND_KG, PSF_PA};
-use wingbox::envelope::{self, build, generated_cases, EnvelopeError, VnDiagram};
+use wingbox::envelope::{build, generated_cases, EnvelopeError, VnDiagram};
 use wingbox::model::{example::rectangular_wing, Aircraft, CaseKind, MassCase, Regulation, G0_MPS2};
 
 fn kt(v_mps: f64) -> f64 {
@@ -288,7 +288,9 @@ fn case_matrix_ids_order_and_corners() {
     let env = build(&ac).unwrap();
     assert_eq!(env.diagrams.len(), 4);
     let ids: Vec<&str> = env.cases.iter().map(|c| c.id.as_str()).collect();
-    let tags = ["PHAA", "PLAA", "NHAA", "NLAA", "NLAA-VD", "GUST+VC", "GUST-VC", "GUST+VD", "GUST-VD"];
+    // part25: the VB gusts at the derived 25.335(d)(1) VB too (issue 17 item 2)
+    let tags =
+        ["PHAA", "PLAA", "NHAA", "NLAA", "NLAA-VD", "GUST+VB", "GUST-VB", "GUST+VC", "GUST-VC", "GUST+VD", "GUST-VD"];
     let mut expected = Vec::new();
     for m in ["MTOW", "MZFW"] {
         for h in ["0m", "6000m"] {
@@ -316,7 +318,8 @@ fn case_matrix_ids_order_and_corners() {
                 d.altitude_m
             );
         }
-        for g in d.gust_lines().iter().filter(|g| g.speed != envelope::GustSpeed::Vb || d.vb_given) {
+        assert!(!d.vb_given && d.vb_eas_mps.is_some());
+        for g in d.gust_lines() {
             for n in [1.0 + g.delta_n, 1.0 - g.delta_n] {
                 assert!(mine.iter().any(|c| close(c.v_eas_mps, g.v_eas_mps, 1e-12) && close(c.n_limit, n, 1e-12)));
             }

@@ -28,9 +28,11 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
         n_neg: _,
         gust_method: _,
         mass_cases: _,
+        compressibility: _,
+        span_m: _,
+        // stations: their half-chord sweep is kept (docs/method.md §3.13), the rest left out
         // left out: mutated below
         name: _,
-        span_m: _,
         safety_factor: _,
         layout: _,
         stiffening: _,
@@ -62,7 +64,6 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
     };
     vec![
         with("name", &|a| a.name = "other".into()),
-        with("span", &|a| a.span_m *= 1.1),
         with("safety_factor", &|a| a.safety_factor = 1.6),
         with("layout", &|a| {
             a.layout.front_spar_frac = 0.18;
@@ -85,7 +86,7 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
         with("cases_mode", &|a| a.cases_mode = wingbox::model::CasesMode::Both),
         with("stations", &|a| {
             for st in &mut a.stations {
-                st.chord_m *= 1.1;
+                st.h_front_m *= 1.1;
                 st.mass_kg_per_m *= 0.9;
                 st.cl *= 1.05;
             }
@@ -102,7 +103,8 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
 fn fields_left_out_do_not_change_the_envelope() {
     let ac = baruna();
     let (inputs, env) = (EnvelopeInputs::of(&ac), build(&ac).unwrap());
-    assert_eq!(env.cases.len(), 52, "the generated Baruna-1 matrix, tuned gusts included");
+    // 4 diagrams × (5 corners + 6 Pratt gusts at VB, VC, VD + 4 tuned) = 60
+    assert_eq!(env.cases.len(), 60, "the generated Baruna-1 matrix, VB and tuned gusts included");
     for (what, v) in left_out_fields_are_mutated(&ac) {
         assert_ne!(format!("{v:?}"), format!("{ac:?}"), "{what} was not changed");
         assert_eq!(EnvelopeInputs::of(&v), inputs, "{what}");
@@ -115,7 +117,13 @@ fn fields_kept_change_the_inputs_and_the_envelope() {
     let ac = baruna();
     let (inputs, env) = (EnvelopeInputs::of(&ac), build(&ac).unwrap());
     type Change = (&'static str, fn(&mut Aircraft));
-    let changes: [Change; 6] = [
+    let changes: [Change; 9] = [
+        ("span", |a| a.span_m *= 1.1),
+        ("compressibility", |a| a.compressibility = wingbox::model::Compressibility::None),
+        ("half-chord sweep", |a| {
+            let tip = a.stations.len() - 1;
+            a.stations[tip].x_le_m += 1.0;
+        }),
         ("mtow", |a| a.mtow_kg *= 0.95),
         ("s_ref", |a| a.s_ref_m2 *= 1.05),
         ("mac", |a| a.mac_m *= 1.05),

@@ -43,7 +43,14 @@ fn point_mass_between_stations_steps_shear_and_kinks_moment() {
     let y_e = 3.7;
     let m_e = 1960.0;
     let mut with = base.clone();
-    with.point_masses.push(PointMass { name: "engine".into(), y_m: y_e, x_m: 0.85, mass_kg: m_e, cases: None });
+    with.point_masses.push(PointMass {
+        name: "engine".into(),
+        y_m: y_e,
+        x_m: 0.85,
+        mass_kg: m_e,
+        pitch_inertia_kgm2: 0.0,
+        cases: None,
+    });
     let c = case(2.0, 100.0);
     let a = loads::compute(&base, std::slice::from_ref(&c));
     let b = loads::compute(&with, &[c]);

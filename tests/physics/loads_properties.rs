@@ -43,7 +43,7 @@ proptest! {
             // keep the reference axis straight (x_ref = 0) so that M is M_x (no sweep)
             st.x_le_m = -ac.layout.reference_axis_frac * chords[i];
         }
-        ac.point_masses = engines.iter().map(|&(y, m)| PointMass { name: "e".into(), y_m: y, x_m: 0.0, mass_kg: m, cases: None }).collect();
+        ac.point_masses = engines.iter().map(|&(y, m)| PointMass { name: "e".into(), y_m: y, x_m: 0.0, mass_kg: m, pitch_inertia_kgm2: 0.0, cases: None }).collect();
         let y: Vec<f64> = ac.stations.iter().map(|s| s.y_m).collect();
         let lin = |v: &dyn Fn(usize) -> f64, j: usize, x: f64| v(j) + (x - y[j]) / (y[j + 1] - y[j]) * (v(j + 1) - v(j));
         let clc = |j: usize, x: f64| lin(&|i| cls[i], j, x) * lin(&|i| chords[i], j, x);

@@ -17,6 +17,7 @@ mod envelope_diagrams;
 mod envelope_formulas;
 mod envelope_governs;
 mod envelope_inputs;
+mod envelope_mach;
 mod envelope_properties;
 mod loads_closed_form;
 mod loads_properties;

@@ -55,7 +55,14 @@ fn beam_mass_is_wing_fuel_and_engines() {
         usable_frac: 0.9,
     });
     ac.mass_cases[0].fuel_fill = vec![0.8];
-    ac.point_masses.push(PointMass { name: "engine".into(), y_m: 3.3, x_m: -0.5, mass_kg: 250.0, cases: None });
+    ac.point_masses.push(PointMass {
+        name: "engine".into(),
+        y_m: 3.3,
+        x_m: -0.5,
+        mass_kg: 250.0,
+        pitch_inertia_kgm2: 0.0,
+        cases: None,
+    });
     let r = standard::run(&ac, vec![case(2.5)]).unwrap();
     let s = analyse(&ac, &r).unwrap();
     // 30 kg/m × 10 m + 0.9·0.8·500 kg of fuel + 250 kg
@@ -108,4 +115,61 @@ fn iteration_settles_where_the_sized_mass_equals_the_mass_in_the_loads() {
     let short = iterate(&ac, &[case(3.8)], IterationSettings { tolerance: 1e-12, max_iterations: 1 }).unwrap();
     assert!(!short.converged);
     assert!(short.result.warnings.iter().any(|w| w.contains("did not converge")));
+}
+
+#[test]
+fn the_one_g_case_takes_the_heaviest_mass_case_with_the_most_fuel() {
+    // issue 15 item 10: two mass cases at MTOW, the full-fuel one second; the "1 g, MTOW"
+    // static case is the one with the most wing fuel (the heaviest-fuel MTOW case), whatever
+    // its place in the list, and names it
+    let mut ac = rectangular_wing(11);
+    ac.tanks.push(wingbox::model::FuelTank {
+        name: "t".into(),
+        y_start_m: 0.0,
+        y_end_m: 6.0,
+        capacity_kg: 400.0,
+        usable_frac: 1.0,
+    });
+    let mtow = ac.mtow_kg;
+    ac.mass_cases = vec![
+        wingbox::model::MassCase { name: "MTOW-light".into(), mass_kg: mtow, fuel_fill: vec![0.2] },
+        wingbox::model::MassCase { name: "MTOW-full".into(), mass_kg: mtow, fuel_fill: vec![1.0] },
+        wingbox::model::MassCase { name: "MZFW".into(), mass_kg: 0.8 * mtow, fuel_fill: vec![0.0] },
+    ];
+    let r = standard::run(&ac, vec![case(2.5)]).unwrap();
+    let s = analyse(&ac, &r).unwrap();
+    let one_g = &s.statics[0];
+    assert_eq!(
+        (one_g.label.as_str(), one_g.case.as_str(), one_g.mass_case.as_str()),
+        ("1 g, MTOW", "1g-MTOW-full", "MTOW-full")
+    );
+}
+
+#[test]
+fn a_point_mass_keeps_its_pitch_inertia_in_the_beam() {
+    // issue 15 item 10: the PointMasses pitch_inertia reaches the beam's point mass (its
+    // mass matrix adds J to the twist DOF, docs/method.md §10.4)
+    let mut ac = rectangular_wing(11);
+    for st in ac.stations.iter_mut() {
+        st.mass_kg_per_m = 30.0;
+    }
+    ac.point_masses.push(PointMass {
+        name: "engine".into(),
+        y_m: 3.0,
+        x_m: -0.5,
+        mass_kg: 250.0,
+        pitch_inertia_kgm2: 180.0,
+        cases: None,
+    });
+    let r = standard::run(&ac, vec![case(2.5)]).unwrap();
+    let s = analyse(&ac, &r).unwrap();
+    let pm = &s.beams[0].1.point_masses[0];
+    assert_eq!((pm.mass_kg, pm.pitch_inertia_kgm2), (250.0, 180.0));
+    // the engine's own inertia lowers the first torsion frequency (Rayleigh: more kinetic
+    // energy for the same mode)
+    let mut no_inertia = ac.clone();
+    no_inertia.point_masses[0].pitch_inertia_kgm2 = 0.0;
+    let r0 = standard::run(&no_inertia, vec![case(2.5)]).unwrap();
+    let s0 = analyse(&no_inertia, &r0).unwrap();
+    assert!(s.frequencies[0].torsion_hz.unwrap() < s0.frequencies[0].torsion_hz.unwrap() * (1.0 - 1e-3));
 }

@@ -52,13 +52,38 @@ fn kind_name(k: CaseKind) -> String {
     format!("{k:?}")
 }
 
+/// Baruna-1 as the matrix of [`PRATT_MATRIX_BEFORE`] was built: a constant lift slope
+/// (`compressibility = none`, issue 17 item 1) and no MC/MD (VD not Mach-limited at 6 000 m).
+fn baruna_before_mach() -> wingbox::model::Aircraft {
+    let mut ac = baruna();
+    ac.compressibility = wingbox::model::Compressibility::None;
+    (ac.speeds.mc, ac.speeds.md) = (None, None);
+    ac
+}
+
+/// The cases of `env` without the VB gusts, which part25 generates since issue 17 item 2 (the
+/// matrix before had them only for a given VB).
+fn without_vb(env: &wingbox::envelope::Envelope) -> Vec<&wingbox::model::LoadCase> {
+    env.cases.iter().filter(|c| !c.id.starts_with("GUST+VB") && !c.id.starts_with("GUST-VB")).collect()
+}
+
 #[test]
 fn pratt_reproduces_the_old_matrix_exactly() {
-    let mut ac = baruna();
+    let mut ac = baruna_before_mach();
     ac.gust_method = GustMethod::Pratt;
     let env = build(&ac).unwrap();
-    assert_eq!(env.cases.len(), PRATT_MATRIX_BEFORE.len());
-    for (c, &(id, mass_case, n, v, h, kind)) in env.cases.iter().zip(PRATT_MATRIX_BEFORE) {
+    let cases = without_vb(&env);
+    assert_eq!(cases.len(), PRATT_MATRIX_BEFORE.len());
+    // the VB gusts: two per diagram, 1 ± Δn(66 ft/s) at the derived 25.335(d)(1) VB
+    assert_eq!(env.cases.len() - cases.len(), 2 * env.diagrams.len());
+    for d in &env.diagrams {
+        let vb = d.vb_eas_mps.expect("part25 derives VB");
+        let dn = d.dn_vb.unwrap();
+        let id = format!("GUST+VB-{}-{}m", d.mass_case, d.altitude_m.round() as i64);
+        let c = env.cases.iter().find(|c| c.id == id).unwrap_or_else(|| panic!("{id} missing"));
+        assert_eq!((c.v_eas_mps, c.n_limit, c.kind), (vb, 1.0 + dn, CaseKind::GustPositive));
+    }
+    for (c, &(id, mass_case, n, v, h, kind)) in cases.iter().zip(PRATT_MATRIX_BEFORE) {
         assert_eq!(
             (c.id.as_str(), c.mass_case, c.n_limit, c.v_eas_mps, c.altitude_m, kind_name(c.kind).as_str()),
             (id, mass_case, n, v, h, kind)
@@ -70,16 +95,16 @@ fn pratt_reproduces_the_old_matrix_exactly() {
 
 #[test]
 fn tuned_cases_join_the_matrix_with_ids_n_and_kinds() {
-    let mut ac = baruna();
+    let mut ac = baruna_before_mach();
     ac.gust_method = GustMethod::Both;
     let env = build(&ac).unwrap();
     // Pratt-only cases unchanged, four tuned cases appended per diagram after its Pratt gusts.
-    let pratt: Vec<_> = env.cases.iter().filter(|c| !c.id.starts_with("GUST-TUNED")).collect();
+    let pratt: Vec<_> = without_vb(&env).into_iter().filter(|c| !c.id.starts_with("GUST-TUNED")).collect();
     assert_eq!(pratt.len(), PRATT_MATRIX_BEFORE.len());
     for (c, &(id, _, n, _, _, _)) in pratt.iter().zip(PRATT_MATRIX_BEFORE) {
         assert_eq!((c.id.as_str(), c.n_limit), (id, n));
     }
-    assert_eq!(env.cases.len(), PRATT_MATRIX_BEFORE.len() + 4 * env.diagrams.len());
+    assert_eq!(env.cases.len(), PRATT_MATRIX_BEFORE.len() + 6 * env.diagrams.len());
     for d in &env.diagrams {
         let alt = format!("{}m", d.altitude_m.round() as i64);
         for t in [d.tuned_vc.as_ref().unwrap(), d.tuned_vd.as_ref().unwrap()] {
@@ -95,7 +120,7 @@ fn tuned_cases_join_the_matrix_with_ids_n_and_kinds() {
         }
     }
     // Order within the first diagram: corners, Pratt gusts, then tuned VC±, VD±.
-    let ids: Vec<&str> = env.cases[..13].iter().map(|c| c.id.as_str()).collect();
+    let ids: Vec<&str> = env.cases[..15].iter().map(|c| c.id.as_str()).collect();
     assert_eq!(
         ids,
         [
@@ -104,6 +129,8 @@ fn tuned_cases_join_the_matrix_with_ids_n_and_kinds() {
             "NHAA-MTOW-0m",
             "NLAA-MTOW-0m",
             "NLAA-VD-MTOW-0m",
+            "GUST+VB-MTOW-0m",
+            "GUST-VB-MTOW-0m",
             "GUST+VC-MTOW-0m",
             "GUST-VC-MTOW-0m",
             "GUST+VD-MTOW-0m",
@@ -166,7 +193,7 @@ fn gust_method_is_read_from_the_aircraft_sheet() {
     let ac = read_input(&folder(&dir)).unwrap().aircraft;
     assert_eq!(ac.gust_method, GustMethod::Pratt);
     let env = build(&ac).unwrap();
-    let ids: Vec<&str> = env.cases.iter().map(|c| c.id.as_str()).collect();
+    let ids: Vec<&str> = without_vb(&env).iter().map(|c| c.id.as_str()).collect();
     let before: Vec<&str> = PRATT_MATRIX_BEFORE.iter().map(|c| c.0).collect();
     assert_eq!(ids, before);
     let dir = baruna_with("gust_method,Tuned-Discrete,,\n");
@@ -204,6 +231,6 @@ fn tuned_gusts_are_identical_on_one_and_two_threads() {
     // 4 diagrams (MTOW, MZFW × 0 m, 6000 m) × (VC, VD) × (Δn, H, t_peak), then every case's n
     assert_eq!(tuned(&one).len(), 4 * 2 * 3 + one.cases.len());
     assert_eq!(tuned(&one), tuned(&two));
-    // per diagram 9 Pratt cases (PRATT_MATRIX_BEFORE) + 4 tuned (±, VC and VD) = 13; 4 × 13
-    assert_eq!(one.cases.len(), 4 * 13);
+    // per diagram 9 Pratt cases (PRATT_MATRIX_BEFORE) + 2 at VB + 4 tuned (±, VC and VD) = 15
+    assert_eq!(one.cases.len(), 4 * 15);
 }

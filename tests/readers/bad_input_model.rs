@@ -42,7 +42,14 @@ fn non_finite_values_are_named_with_their_station() {
 #[test]
 fn magnitudes_beyond_any_aircraft_are_refused() {
     let mut ac = base();
-    ac.point_masses.push(PointMass { name: "engine".into(), y_m: 2.0, x_m: -4.5e129, mass_kg: 10.0, cases: None });
+    ac.point_masses.push(PointMass {
+        name: "engine".into(),
+        y_m: 2.0,
+        x_m: -4.5e129,
+        mass_kg: 10.0,
+        pitch_inertia_kgm2: 0.0,
+        cases: None,
+    });
     assert!(err(&ac).contains("point mass 'engine': x = -4.5000e129 m is beyond any aircraft"), "{}", err(&ac));
     let mut ac = base();
     ac.safety_factor = 1e131;
@@ -137,7 +144,14 @@ fn mass_consistency_errors() {
         err(&ac)
     );
     let mut ac = base();
-    ac.point_masses.push(PointMass { name: "engine".into(), y_m: 3.0, x_m: 0.5, mass_kg: 3000.0, cases: None });
+    ac.point_masses.push(PointMass {
+        name: "engine".into(),
+        y_m: 3.0,
+        x_m: 0.5,
+        mass_kg: 3000.0,
+        pitch_inertia_kgm2: 0.0,
+        cases: None,
+    });
     assert!(
         err(&ac).contains("the point masses of both wings (6000.0 kg) exceed the aircraft mass (5000 kg)"),
         "{}",
@@ -289,4 +303,32 @@ fn origin_locations_name_cells() {
     ac.stations[2].chord_m = 1e5;
     let e = validate(&ac, &o).unwrap_err().to_string();
     assert!(e.contains("w.xlsx: Stations!B4: chord = 100000 m is beyond any aircraft"), "{e}");
+}
+
+#[test]
+fn overlapping_tanks_and_as_given_generated_cases_are_model_errors() {
+    // issue 15 item 10, on a model built in code (the reader checks its cells the same way)
+    let mut ac = base();
+    let tank = |name: &str, a: f64, b: f64| FuelTank {
+        name: name.into(),
+        y_start_m: a,
+        y_end_m: b,
+        capacity_kg: 100.0,
+        usable_frac: 1.0,
+    };
+    ac.tanks = vec![tank("inner", 0.0, 5.0), tank("outer", 5.0, 9.0)];
+    ac.mass_cases[0].fuel_fill = vec![1.0, 1.0];
+    assert!(!err_or_empty(&ac).contains("overlaps"), "end to end is not an overlap");
+    ac.tanks[1].y_start_m = 4.0;
+    assert!(err(&ac).contains("tank 'outer' (4 … 9 m) overlaps tank 'inner' (0 … 5 m)"), "{}", err(&ac));
+    let mut ac = base();
+    ac.lift_scaling = wingbox::model::LiftScaling::AsGiven;
+    assert!(err(&ac).contains("lift_scaling = as-given with cases = generated"), "{}", err(&ac));
+    ac.cases_mode = wingbox::model::CasesMode::Explicit;
+    assert!(!err_or_empty(&ac).contains("as-given"));
+}
+
+/// The validation error's text, or "" when the model passes.
+fn err_or_empty(ac: &Aircraft) -> String {
+    validate(ac, &Origin::default()).err().map(|e| e.to_string()).unwrap_or_default()
 }

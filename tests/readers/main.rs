@@ -29,3 +29,4 @@ mod import_surfaces;
 mod import_vsp3;
 mod import_vspaero;
 mod import_xflr5;
+mod mass_inputs;

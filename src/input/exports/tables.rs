@@ -72,14 +72,25 @@ pub(crate) fn strip_stations(aero: &SpanwiseAero, with_cm: bool) -> Vec<Vec<Cell
     grid
 }
 
-/// PointMasses: name, y, x, mass (what the sizing reads), then z, the inertia and the source
-/// (for the record: the sizing does not read them).
+/// PointMasses: name, y, x, mass and the pitch inertia Iyy about the item's cg (what the
+/// sizing reads: `pitch_inertia`, the beam's modes), then z, Ixx, Izz and the source (for the
+/// record: the sizing does not read them). The exports' axes are the aircraft's (x aft, y
+/// starboard, z up), so Iyy is the pitch inertia.
 pub(crate) fn point_masses(placed: &[PlacedMass]) -> Vec<Vec<Cell>> {
-    let mut grid =
-        vec![["name", "y [m]", "x [m]", "mass [kg]", "z [m]", "ixx [kg m2]", "iyy [kg m2]", "izz [kg m2]", "source"]
-            .iter()
-            .map(|h| text(h))
-            .collect::<Vec<_>>()];
+    let mut grid = vec![[
+        "name",
+        "y [m]",
+        "x [m]",
+        "mass [kg]",
+        "pitch_inertia [kg m2]",
+        "z [m]",
+        "ixx [kg m2]",
+        "izz [kg m2]",
+        "source",
+    ]
+    .iter()
+    .map(|h| text(h))
+    .collect::<Vec<_>>()];
     for p in placed {
         let i = |k: usize| p.inertia_kgm2.and_then(|v| v.get(k).copied()).map_or(Cell::Empty, Cell::Number);
         grid.push(vec![
@@ -87,9 +98,9 @@ pub(crate) fn point_masses(placed: &[PlacedMass]) -> Vec<Vec<Cell>> {
             Cell::Number(p.y_m),
             Cell::Number(p.x_m),
             Cell::Number(p.mass_kg),
+            i(1),
             Cell::Number(p.z_m),
             i(0),
-            i(1),
             i(2),
             Cell::Text(p.note.clone()),
         ]);

@@ -1,0 +1,77 @@
+//! Issue 15 item 10 on the input side: overlapping tanks are an error located at the cell,
+//! the PointMasses `pitch_inertia` column is read in its unit, and `lift_scaling = as-given`
+//! is refused with generated cases.
+
+use crate::common::workspace::{baruna_csv_in, baruna_csv_with};
+use wingbox::input::read_input;
+
+/// The error of reading the folder `dir` \[its text\].
+fn error_of(dir: &std::path::Path) -> String {
+    match read_input(dir) {
+        Ok(_) => panic!("{} read without an error", dir.display()),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn overlapping_tanks_are_an_error_at_the_start_cell() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = baruna_csv_in(tmp.path());
+    // the outer tank starts 0.6 m inboard of the inner tank's end
+    std::fs::write(
+        dir.join("Fuel.csv"),
+        "tank,y_start [m],y_end [m],capacity [kg],usable [-]\ninner,2.5,14.603,13789.408,1.0\nouter,14.0,17.0085,1516.576,1.0\n",
+    )
+    .unwrap();
+    let e = error_of(&dir);
+    assert!(e.contains("Fuel.csv: Fuel!B3:"), "{e}");
+    assert!(e.contains("tank 'outer' (14 … 17.0085 m) overlaps tank 'inner' (2.5 … 14.603 m)"), "{e}");
+    // end to end (Baruna's own tanks) is not an overlap
+    let ok = baruna_csv_in(&tmp.path().join("ok"));
+    assert!(read_input(&ok).is_ok());
+}
+
+#[test]
+fn point_mass_pitch_inertia_is_read_in_its_unit() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = baruna_csv_in(tmp.path());
+    std::fs::write(
+        dir.join("PointMasses.csv"),
+        "name,y [m],x [m],mass [kg],pitch_inertia [slug ft2]\ninboard engine,6.363,-1.2001,1960,1000\noutboard engine,14.603,-0.5641,1960,\n",
+    )
+    .unwrap();
+    let ac = read_input(&dir).unwrap().aircraft;
+    // 1 slug ft² = 14.593 902 94 kg × 0.092 903 04 m² = 1.355 817 948 kg m² (NIST SP 811 B.8)
+    let expected = 1000.0 * 1.355_817_948_331_400_4;
+    assert!(
+        (ac.point_masses[0].pitch_inertia_kgm2 / expected - 1.0).abs() < 1e-12,
+        "{}",
+        ac.point_masses[0].pitch_inertia_kgm2
+    );
+    // an empty cell is 0: a mass concentrated at its cg
+    assert_eq!(ac.point_masses[1].pitch_inertia_kgm2, 0.0);
+    std::fs::write(
+        dir.join("PointMasses.csv"),
+        "name,y [m],x [m],mass [kg],pitch_inertia [kg m2]\ninboard engine,6.363,-1.2001,1960,-5\n",
+    )
+    .unwrap();
+    let e = error_of(&dir);
+    assert!(e.contains("PointMasses.csv: PointMasses!E2:"), "{e}");
+    assert!(e.contains("expected a pitch inertia ≥ 0, found -5"), "{e}");
+}
+
+#[test]
+fn as_given_lift_is_refused_with_generated_cases() {
+    // at +2.5 g the as-given lift would stay that of the cl column while the inertia grows to
+    // 2.5 W (a negative root shear): refused unless only explicit cases size the wing
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = baruna_csv_with(tmp.path(), "lift_scaling,as-given,,\n");
+    let e = error_of(&dir);
+    assert!(e.contains("lift_scaling") && e.contains("lift_scaling = as-given with cases = generated"), "{e}");
+    assert!(e.contains("cases = explicit"), "{e}");
+    let explicit = baruna_csv_with(&tmp.path().join("x"), "lift_scaling,as-given,,\n");
+    let text =
+        std::fs::read_to_string(explicit.join("Aircraft.csv")).unwrap().replace("cases,generated,", "cases,explicit,");
+    std::fs::write(explicit.join("Aircraft.csv"), text).unwrap();
+    assert!(read_input(&explicit).is_ok());
+}
