@@ -33,6 +33,7 @@ pub fn synthetic(n_stations: usize, n_cases: usize) -> (Aircraft, Vec<LoadCase>)
                 v_eas_mps: 60.0 + 100.0 * ((i * 7919) % n_cases.max(1)) as f64 / n_cases.max(1) as f64,
                 altitude_m: 0.0,
                 kind: CaseKind::Explicit,
+                x_cg_m: None,
             }
         })
         .collect();

@@ -32,6 +32,7 @@ fn main() {
                     v_eas_mps: 60.0 + 100.0 * ((i * 7919) % c) as f64 / c as f64,
                     altitude_m: 0.0,
                     kind: CaseKind::Explicit,
+                    x_cg_m: None,
                 })
                 .collect();
             for _ in 0..iters {

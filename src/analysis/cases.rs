@@ -17,6 +17,7 @@ pub fn explicit_cases(ac: &Aircraft) -> Vec<LoadCase> {
                 v_eas_mps: spec.v_eas_mps,
                 altitude_m: spec.altitude_m,
                 kind: CaseKind::Explicit,
+                x_cg_m: None,
             })
         })
         .collect()

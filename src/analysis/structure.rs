@@ -118,6 +118,7 @@ pub fn analyse(ac: &Aircraft, r: &StandardResult) -> Result<StructureResult> {
         v_eas_mps: ac.speeds.vc_mps.unwrap_or(0.0),
         altitude_m: 0.0,
         kind: CaseKind::Explicit,
+        x_cg_m: None,
     };
     let one_g_loads = loads::compute(ac, std::slice::from_ref(&one_g));
     let critical = r.loads.envelope.m.max_case.first().copied().unwrap_or(0);

@@ -30,6 +30,8 @@ pub struct EnvelopeInputs {
     /// The lift slope's Mach dependence: `compressibility`, the span (aspect ratio) and the
     /// half-chord sweep of the stations (docs/method.md §3.13).
     compressibility: Compressibility,
+    /// The tail balance doubles the generated cases (two centre-of-gravity limits).
+    tail_balance: Option<crate::model::TailBalance>,
     span_m: f64,
     tan_sweep_half_chord: f64,
 }
@@ -55,6 +57,7 @@ impl EnvelopeInputs {
             gust_method: ac.gust_method,
             mass_cases: ac.mass_cases.clone(),
             compressibility: ac.compressibility,
+            tail_balance: ac.tail_balance,
             span_m: ac.span_m,
             tan_sweep_half_chord: super::compressibility::half_chord_sweep_tan(&ac.stations),
         }

@@ -22,7 +22,9 @@
 //! moves with every input — but is in the diagram (`tuned_vc.h_tuned`) and the `gust` verb.
 //!
 //! Ids are `<tag>-<mass case>-<altitude rounded to whole metres>m`, e.g. `PHAA-MTOW-0m`,
-//! `PLAA-MZFW-6000m`, `GUST+VC-MTOW-0m`, `GUST-TUNED+VC-MTOW-0m`.
+//! `PLAA-MZFW-6000m`, `GUST+VC-MTOW-0m`, `GUST-TUNED+VC-MTOW-0m`. With a tail balance
+//! (`tail_arm`, `x_cg_fwd`, `x_cg_aft`) every case is generated twice, at the forward and the
+//! aft centre of gravity, its id ending in `-FWD` or `-AFT` (`PHAA-MTOW-0m-FWD`).
 //!
 //! `NLAA-VD` is kept even at n = 0: with no lift and no inertia it carries only the section
 //! pitching moment at the highest dynamic pressure, which can be the most nose-down torsion
@@ -42,6 +44,15 @@ pub fn case_id(tag: &str, mass_case: &str, altitude_m: f64) -> String {
     format!("{tag}-{mass_case}-{}", altitude_tag(altitude_m))
 }
 
+/// The centre-of-gravity limits each case is generated at, with their id suffix: `-FWD` and
+/// `-AFT` with a tail balance (docs/method.md §5.11), else one case without a suffix.
+fn cg_limits(ac: &Aircraft) -> Vec<(Option<f64>, &'static str)> {
+    match &ac.tail_balance {
+        Some(t) => vec![(Some(t.x_cg_fwd_m), "-FWD"), (Some(t.x_cg_aft_m), "-AFT")],
+        None => vec![(None, "")],
+    }
+}
+
 /// The generated load cases of every diagram, in the order of the module table. `ac` is the
 /// aircraft the diagrams were built for; ids use its mass-case names.
 ///
@@ -56,15 +67,19 @@ pub fn generated_cases(ac: &Aircraft, diagrams: &[VnDiagram]) -> Vec<LoadCase> {
     let mut cases = Vec::with_capacity(diagrams.len() * 11);
     for d in diagrams {
         let name = ac.mass_cases.get(d.mass_case_index).map(|m| m.name.as_str()).unwrap_or(d.mass_case.as_str());
+        let limits = cg_limits(ac);
         let mut push = |tag: &str, v_eas_mps: f64, n_limit: f64, kind: CaseKind| {
-            cases.push(LoadCase {
-                id: case_id(tag, name, d.altitude_m),
-                mass_case: d.mass_case_index,
-                n_limit,
-                v_eas_mps,
-                altitude_m: d.altitude_m,
-                kind,
-            });
+            for &(x_cg_m, suffix) in &limits {
+                cases.push(LoadCase {
+                    id: format!("{}{suffix}", case_id(tag, name, d.altitude_m)),
+                    mass_case: d.mass_case_index,
+                    n_limit,
+                    v_eas_mps,
+                    altitude_m: d.altitude_m,
+                    kind,
+                    x_cg_m,
+                });
+            }
         };
         push("PHAA", d.va_eas_mps, d.n_pos, CaseKind::Phaa);
         push("PLAA", d.vd_eas_mps, d.n_pos, CaseKind::Plaa);

@@ -17,7 +17,7 @@ use crate::model::{
     material::{material_key, BASES},
     Aircraft, BoxLayout, BucklingCoefficients, CarryOverLift, CasesMode, ComponentGauges, ComponentMaterials,
     Compressibility, FuelTank, GustMethod, LiftScaling, LoadCaseSpec, MachinedPlate, MassCase, Material, MethodKind,
-    PointMass, Regulation, SpeedInputs, StandardGauges, Station, Stiffening,
+    PointMass, Regulation, SpeedInputs, StandardGauges, Station, Stiffening, TailBalance,
 };
 
 pub use crate::model::limits::MAX_STATIONS;
@@ -77,6 +77,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
     let cases_mode = choice(&p, &at, "cases", CasesMode::parse, CasesMode::Generated)?;
     let gust_method = choice(&p, &at, "gust_method", GustMethod::parse, GustMethod::default_for(regulation))?;
     let compressibility = choice(&p, &at, "compressibility", Compressibility::parse, Compressibility::Datcom)?;
+    let tail_balance = tail_balance(&p, &at, &mut warnings)?;
     let side_of_body_m = p.value("side_of_body", &at)?;
     let carry_over_lift = choice(&p, &at, "carry_over_lift", CarryOverLift::parse, CarryOverLift::Body)?;
     let kink_angle_rad = p.value("kink_angle", &at)?;
@@ -129,6 +130,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         cases_mode,
         gust_method,
         compressibility,
+        tail_balance,
         side_of_body_m,
         carry_over_lift,
         kink_angle_rad,
@@ -306,6 +308,46 @@ fn check_tip(stations: &[Station], t: &Table, semi_span: f64, warnings: &mut Vec
         ));
     }
     Ok(())
+}
+
+/// The tail balance of `x_cg_fwd`, `x_cg_aft`, `tail_arm` and `x_ac_wb` (docs/method.md §5.11):
+/// `None` when none of the first three is given; an error, located at the first one given,
+/// when only some are; the forward limit must not be aft of the aft one. A `wing_lift_fraction`
+/// given with them overrides the balance (a warning says so).
+fn tail_balance(p: &Parameters, at: &Location, warnings: &mut Vec<String>) -> Result<Option<TailBalance>, InputError> {
+    let names = ["x_cg_fwd", "x_cg_aft", "tail_arm"];
+    let mut values = [None; 3];
+    for (v, name) in values.iter_mut().zip(names) {
+        *v = p.checked(name, at)?;
+    }
+    let [Some(x_cg_fwd_m), Some(x_cg_aft_m), Some(tail_arm_m)] = values else {
+        if let Some(i) = values.iter().position(Option::is_some) {
+            let missing: Vec<&str> = names.iter().zip(&values).filter(|(_, v)| v.is_none()).map(|(n, _)| *n).collect();
+            return Err(InputError::new(
+                p.location_or(names[i], at),
+                format!(
+                    "parameter '{}' is given without {}: the tail balance needs x_cg_fwd, x_cg_aft and tail_arm",
+                    names[i],
+                    missing.join(" and ")
+                ),
+            ));
+        }
+        return Ok(None);
+    };
+    if x_cg_fwd_m > x_cg_aft_m {
+        return Err(InputError::new(
+            p.location_or("x_cg_fwd", at),
+            format!("x_cg_fwd = {x_cg_fwd_m} m is aft of x_cg_aft = {x_cg_aft_m} m (x is positive aft)"),
+        ));
+    }
+    if p.number("wing_lift_fraction")?.is_some() {
+        warnings.push(
+            "wing_lift_fraction is given: it overrides the tail balance of x_cg_fwd, x_cg_aft and tail_arm".into(),
+        );
+        return Ok(None);
+    }
+    let x_ac_wb_m = p.checked("x_ac_wb", at)?;
+    Ok(Some(TailBalance { x_cg_fwd_m, x_cg_aft_m, tail_arm_m, x_ac_wb_m }))
 }
 
 /// The tables of the optional sheets: tanks, point masses, mass cases, load cases, gauges.

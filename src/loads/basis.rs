@@ -48,6 +48,12 @@ pub struct LoadBasis {
     pub moment: Resultants,
     /// ∫ cl·c dy over the half wing \[m²\], for trimming.
     pub lift_shape_integral_m2: f64,
+    /// ∫ c²·cm dy over the half wing \[m³\]: the section pitching couples per unit q, for the
+    /// tail balance (docs/method.md §5.11).
+    pub moment_shape_integral_m3: f64,
+    /// The centroid of the lift shape at x_ac, ∫ cl c x_ac dy / ∫ cl c dy \[m\]: where the wing's
+    /// lift acts (the default wing–body aerodynamic centre of the tail balance).
+    pub lift_centroid_x_m: f64,
     /// Wing structure + systems mass of the half wing \[kg\].
     pub wing_mass_kg: f64,
     /// Fuel mass of the half wing in this mass case \[kg\].
@@ -214,6 +220,7 @@ impl LoadBasis {
         let mut inertia = Resultants::zeros(n);
         let mut moment = Resultants::zeros(n);
         let mut lift_shape_integral_m2 = 0.0;
+        let (mut moment_shape_integral_m3, mut lift_first_moment_m3) = (0.0, 0.0);
         let mut wing_mass_kg = 0.0;
         let mut fuel_mass_kg = 0.0;
 
@@ -247,7 +254,7 @@ impl LoadBasis {
             }
             let lin = |w: f64, p: f64, q: f64| p + w * (q - p);
             // segment integrals about station j
-            let (mut lf, mut lmx, mut lmy) = (0.0, 0.0, 0.0);
+            let (mut lf, mut lmx, mut lmy, mut lx) = (0.0, 0.0, 0.0, 0.0);
             let (mut if_, mut imx, mut imy) = (0.0, 0.0, 0.0);
             let mut cmy = 0.0;
             sub_intervals_into(ac, j, &mut cuts);
@@ -261,6 +268,7 @@ impl LoadBasis {
                     let l = lin(w, a.cl, b.cl) * chord;
                     let x_ac = x_le + lin(w, a.x_ac_frac, b.x_ac_frac) * chord;
                     lf += wt * l;
+                    lx += wt * l * x_ac;
                     lmx += wt * l * (y - y0);
                     lmy += wt * l * (x_ref[j] - x_ac);
                     // inertia at n = 1: structure at its cg, fuel at the box centroid
@@ -280,6 +288,8 @@ impl LoadBasis {
                 }
             }
             lift_shape_integral_m2 += lf;
+            moment_shape_integral_m3 += cmy;
+            lift_first_moment_m3 += lx;
             if body_carries(j) {
                 // the carry-over lift (and its pitching moment) inboard of the side of body
                 (lf, lmx, lmy, cmy) = (0.0, 0.0, 0.0, 0.0);
@@ -304,6 +314,17 @@ impl LoadBasis {
         for r in [&mut lift, &mut inertia, &mut moment] {
             centre_box(r, st, &x_ref, root);
         }
-        LoadBasis { lift, inertia, moment, lift_shape_integral_m2, wing_mass_kg, fuel_mass_kg, point_mass_kg }
+        let lift_centroid_x_m = lift_first_moment_m3 / lift_shape_integral_m2;
+        LoadBasis {
+            lift,
+            inertia,
+            moment,
+            lift_shape_integral_m2,
+            moment_shape_integral_m3,
+            lift_centroid_x_m,
+            wing_mass_kg,
+            fuel_mass_kg,
+            point_mass_kg,
+        }
     }
 }

@@ -4,7 +4,7 @@
 
 use crate::loads::basis::LoadBasis;
 use crate::loads::sweep::resolve;
-use crate::model::{Aircraft, LiftScaling, LoadCase, G0_MPS2};
+use crate::model::{Aircraft, LiftScaling, LoadCase, TailBalance, G0_MPS2};
 
 /// Ultimate section loads of one case, per station.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -17,16 +17,43 @@ pub struct CaseLoads {
     pub t_nm: Vec<f64>,
 }
 
-/// The lift scale k \[Pa\] with l(y) = k·cl(y)·c(y): with `trim`, k = n·W·f/(2∫cl·c dy) so the two
-/// panels carry n·W·f (docs/design.md §4, `wing_lift_fraction` f); with `as-given`, k = q.
+/// The lift scale k \[Pa\] with l(y) = k·cl(y)·c(y): with `trim`, k = L_wing/(2∫cl·c dy) so the
+/// two panels carry [`wing_lift_n`] (docs/design.md §4); with `as-given`, k = q.
 pub fn lift_scale_pa(ac: &Aircraft, basis: &LoadBasis, case: &LoadCase) -> f64 {
     match ac.lift_scaling {
-        LiftScaling::Trim => {
-            let w_n = ac.mass_cases[case.mass_case].mass_kg * G0_MPS2;
-            case.n_limit * w_n * ac.wing_lift_fraction / (2.0 * basis.lift_shape_integral_m2)
-        }
+        LiftScaling::Trim => wing_lift_n(ac, basis, case) / (2.0 * basis.lift_shape_integral_m2),
         LiftScaling::AsGiven => case.dynamic_pressure_pa(),
     }
+}
+
+/// The limit lift of the two wing panels of `case` \[N\]: n·W·f (`wing_lift_fraction` f), or,
+/// for a case at a centre of gravity of the tail balance, n·W − L_tail ([`tail_load_n`]).
+pub fn wing_lift_n(ac: &Aircraft, basis: &LoadBasis, case: &LoadCase) -> f64 {
+    let nw = case.n_limit * ac.mass_cases[case.mass_case].mass_kg * G0_MPS2;
+    match (case.x_cg_m, &ac.tail_balance) {
+        (Some(x_cg_m), Some(t)) => nw - tail_load_n(t, basis, case, x_cg_m, nw),
+        _ => nw * ac.wing_lift_fraction,
+    }
+}
+
+/// The horizontal tail's limit balancing load, up positive \[N\] (docs/method.md §5.11): with
+/// the wing lift L_w at the wing–body aerodynamic centre x_w, the tail's at x_w + l_t, the
+/// weight n·W at x_cg and the wing's pitching couple M_0 = 2 q ∫ c² cm dy (nose-up positive),
+/// vertical and moment equilibrium about the cg (L_w + L_t = n W, L_w (x_cg − x_w) +
+/// L_t (x_cg − x_w − l_t) + M_0 = 0) give
+///
+/// ```text
+/// L_t = [n W (x_cg − x_w) + M_0] / l_t
+/// ```
+///
+/// (Lomax, *Structural Loads Analysis for Commercial Transport Aircraft*, AIAA 1996, §4.2;
+/// Howe, *Aircraft Loading and Structural Layout*, §5.3): a forward cg or a nose-down couple
+/// loads the tail down and the wing above n W.
+/// `nw` is n·W \[N\].
+pub fn tail_load_n(t: &TailBalance, basis: &LoadBasis, case: &LoadCase, x_cg_m: f64, nw: f64) -> f64 {
+    let x_w = t.x_ac_wb_m.unwrap_or(basis.lift_centroid_x_m);
+    let m0 = 2.0 * case.dynamic_pressure_pa() * basis.moment_shape_integral_m3;
+    (nw * (x_cg_m - x_w) + m0) / t.tail_arm_m
 }
 
 /// Precomputed cos Λ and sin Λ of the reference axis at each station.

@@ -73,6 +73,7 @@ fn reference_basis(ac: &Aircraft, mc: &MassCase) -> LoadBasis {
     let mut inertia = zeros(n);
     let mut moment = zeros(n);
     let mut lift_shape_integral_m2 = 0.0;
+    let (mut moment_shape_integral_m3, mut lift_first_moment) = (0.0, 0.0);
     let mut wing_mass_kg = 0.0;
     let mut fuel_mass_kg = 0.0;
     let carried: Vec<_> = ac.point_masses.iter().filter(|p| p.carried_in(&mc.name)).collect();
@@ -107,6 +108,7 @@ fn reference_basis(ac: &Aircraft, mc: &MassCase) -> LoadBasis {
                 let l = lin(w, a.cl, b.cl) * chord;
                 let x_ac = x_le + lin(w, a.x_ac_frac, b.x_ac_frac) * chord;
                 lf += wt * l;
+                lift_first_moment += wt * l * x_ac;
                 lmx += wt * l * (y - y0);
                 lmy += wt * l * (x_ref[j] - x_ac);
                 let m_wing = lin(w, a.mass_kg_per_m, b.mass_kg_per_m);
@@ -124,6 +126,7 @@ fn reference_basis(ac: &Aircraft, mc: &MassCase) -> LoadBasis {
             }
         }
         lift_shape_integral_m2 += lf;
+        moment_shape_integral_m3 += cmy;
         let dx = x_ref[j] - x_ref[j + 1];
         let step = |r: &mut basis::Resultants, f: f64, mx: f64, my: f64| {
             r.v[j] = r.v[j + 1] + f;
@@ -140,7 +143,18 @@ fn reference_basis(ac: &Aircraft, mc: &MassCase) -> LoadBasis {
             inertia.my[j] += f * (x_ref[j] - p.x_m);
         }
     }
-    LoadBasis { lift, inertia, moment, lift_shape_integral_m2, wing_mass_kg, fuel_mass_kg, point_mass_kg }
+    let lift_centroid_x_m = lift_first_moment / lift_shape_integral_m2;
+    LoadBasis {
+        lift,
+        inertia,
+        moment,
+        lift_shape_integral_m2,
+        moment_shape_integral_m3,
+        lift_centroid_x_m,
+        wing_mass_kg,
+        fuel_mass_kg,
+        point_mass_kg,
+    }
 }
 
 fn reference_case_loads(ac: &Aircraft, basis: &LoadBasis, trig: &SweepTrig, case: &LoadCase) -> CaseLoads {
@@ -332,6 +346,7 @@ fn random_aircraft(seed: u64) -> (Aircraft, Vec<LoadCase>) {
             v_eas_mps: r.range(50.0, 200.0),
             altitude_m: 0.0,
             kind: CaseKind::Explicit,
+            x_cg_m: None,
         });
         if i % 5 == 0 {
             let mut tie = cases[cases.len() - 1].clone();

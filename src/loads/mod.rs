@@ -8,7 +8,7 @@ pub(crate) mod quadrature;
 pub(crate) mod sweep;
 
 pub use basis::LoadBasis;
-pub use case::{case_loads, case_loads_into, lift_scale_pa, CaseLoads, SweepTrig};
+pub use case::{case_loads, case_loads_into, lift_scale_pa, tail_load_n, wing_lift_n, CaseLoads, SweepTrig};
 pub use envelope::{Extremes, LoadEnvelope};
 
 use crate::model::{Aircraft, LoadCase};

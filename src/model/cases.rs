@@ -41,6 +41,9 @@ pub struct LoadCase {
     pub altitude_m: f64,
     /// Kind of condition.
     pub kind: CaseKind,
+    /// Centre of gravity of the tail balance \[m, the Stations' x axis\] (`x_cg_fwd` or
+    /// `x_cg_aft`, docs/method.md §5.11); `None`: the wing carries n·W·`wing_lift_fraction`.
+    pub x_cg_m: Option<f64>,
 }
 
 impl LoadCase {

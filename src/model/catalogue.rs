@@ -650,6 +650,38 @@ pub const CATALOGUE: &[Param] = &[
     .inputs("", "datcom or none: how the gust formulas' lift slope follows the Mach number")
     .get(|ac| F::Text(ac.compressibility.name().into()))
     .envelope(),
+    Param::new(
+        "x_cg_fwd",
+        Number(D::Length),
+        Absent,
+        "forward centre-of-gravity limit, in the Stations' x axis (with x_cg_aft and tail_arm: the tail balance, every case at both limits)",
+    )
+    .inputs("m", "Forward centre-of-gravity limit (Stations' x axis)")
+    .envelope()
+    .get(|ac| F::Optional(ac.tail_balance.map(|t| t.x_cg_fwd_m))),
+    Param::new("x_cg_aft", Number(D::Length), Absent, "aft centre-of-gravity limit, in the Stations' x axis")
+        .inputs("m", "Aft centre-of-gravity limit (Stations' x axis)")
+        .envelope()
+        .get(|ac| F::Optional(ac.tail_balance.map(|t| t.x_cg_aft_m))),
+    Param::new(
+        "tail_arm",
+        Number(D::Length),
+        Absent,
+        "distance from the wing–body aerodynamic centre to the horizontal tail's (the tail balance's lever arm)",
+    )
+    .range(Range::Positive)
+    .inputs("m", "Tail arm: wing–body aerodynamic centre to the horizontal tail's")
+    .envelope()
+    .get(|ac| F::Optional(ac.tail_balance.map(|t| t.tail_arm_m))),
+    Param::new(
+        "x_ac_wb",
+        Number(D::Length),
+        Derived("the centroid of the Stations lift shape at x_ac"),
+        "wing–body aerodynamic centre, in the Stations' x axis (default the centroid of the Stations lift shape at x_ac)",
+    )
+    .inputs("m", "Wing–body aerodynamic centre (Stations' x axis)")
+    .envelope()
+    .get(|ac| F::Optional(ac.tail_balance.and_then(|t| t.x_ac_wb_m))),
 ];
 
 fn set_number(field: &mut f64, v: &FieldValue) {

@@ -94,6 +94,22 @@ impl LiftScaling {
     }
 }
 
+/// The horizontal tail's balancing load (Aircraft `x_cg_fwd`, `x_cg_aft`, `tail_arm`,
+/// `x_ac_wb`; docs/method.md §5.11): each generated case at both centre-of-gravity limits, the
+/// wing carrying n·W − L_tail.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TailBalance {
+    /// Forward centre-of-gravity limit \[m, the Stations' x axis\].
+    pub x_cg_fwd_m: f64,
+    /// Aft centre-of-gravity limit \[m\].
+    pub x_cg_aft_m: f64,
+    /// Distance from the wing–body aerodynamic centre to the tail's \[m\].
+    pub tail_arm_m: f64,
+    /// Wing–body aerodynamic centre \[m\]; `None`: the centroid of the Stations lift shape at
+    /// x_ac.
+    pub x_ac_wb_m: Option<f64>,
+}
+
 /// Who carries the lift inboard of the side of body (the carry-over lift of the body).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -461,6 +477,8 @@ pub struct Aircraft {
     pub gust_method: GustMethod,
     /// How the lift-curve slope of the gust formulas follows the Mach number.
     pub compressibility: Compressibility,
+    /// The tail balance at two centre-of-gravity limits, when given (else `wing_lift_fraction`).
+    pub tail_balance: Option<TailBalance>,
     /// Spanwise position of the side of body \[m\] (0: the wing is a cantilever from the
     /// centreline): inboard of it the centre box carries the bending across while the
     /// side-of-body frames react shear and torque (docs/method.md §5.10).

@@ -306,11 +306,13 @@ pub struct CaseDoc {
     q: Num,
     mach: Option<Num>,
     cl_alpha: Option<Num>,
+    x_cg: Option<Num>,
+    wing_lift: Num,
     kind: CaseKind,
 }
 
 impl CaseDoc {
-    fn of(ac: &Aircraft, c: &LoadCase) -> Self {
+    fn of(ac: &Aircraft, c: &LoadCase, basis: &crate::loads::LoadBasis) -> Self {
         let (mach, cl_alpha) = crate::envelope::compressibility::mach_and_lift_slope(ac, c.v_eas_mps, c.altitude_m);
         CaseDoc {
             id: c.id.clone(),
@@ -322,6 +324,8 @@ impl CaseDoc {
             q: Num(c.dynamic_pressure_pa()),
             mach: mach.map(Num),
             cl_alpha: cl_alpha.map(Num),
+            x_cg: c.x_cg_m.map(Num),
+            wing_lift: Num(crate::loads::wing_lift_n(ac, basis, c)),
             kind: c.kind,
         }
     }
@@ -779,7 +783,7 @@ impl<'a> StandardDocument<'a> {
             aircraft: AircraftDoc::of(ac),
             method: "standard",
             stations,
-            cases: r.cases.iter().map(|c| CaseDoc::of(ac, c)).collect(),
+            cases: r.cases.iter().map(|c| CaseDoc::of(ac, c, &r.loads.bases[c.mass_case])).collect(),
             loads: Keyed(loads),
             envelope: EnvelopeDoc {
                 v: ExtremesDoc::of(&e.v, &ids),

@@ -667,6 +667,11 @@ fn cases_sheet(ws: &mut Worksheet, fm: &Formats, ac: &Aircraft, r: &StandardResu
         Spec::value(Column::new("altitude", "m", F::Fixed(0), "Altitude").input(), |i| r.cases[i].altitude_m.into()),
         Spec::formula(Column::new("q", "Pa", F::Grouped(1), "Dynamic pressure q = ½ ρ0 V_EAS², ρ0 = 1.225 kg/m³ (docs/design.md §3)"), "0.5*1.225*{v_eas}*{v_eas}", |i| r.cases[i].dynamic_pressure_pa()),
         Spec::value(Column::new("mass", "kg", F::Grouped(1), "Aircraft mass of the case").input(), |i| ac.mass_cases[r.cases[i].mass_case].mass_kg.into()),
+        Spec::value(Column::new("x_cg", "m", F::Fixed(4), "Centre of gravity of the tail balance (x_cg_fwd or x_cg_aft, Stations' x axis); empty without one (docs/method.md §5.11)").input(), |i| r.cases[i].x_cg_m.into()),
+        Spec::value(Column::new("wing_lift", "kN", F::Grouped(3), "Limit lift of the two wing panels: n W − L_tail, L_tail = [n W (x_cg − x_w) + M_0]/tail_arm, M_0 = 2 q ∫ c² cm dy (docs/method.md §5.11), or n W wing_lift_fraction").input(), |i| {
+            let c = &r.cases[i];
+            (crate::loads::wing_lift_n(ac, &r.loads.bases[c.mass_case], c) * 1e-3).into()
+        }),
         Spec::value(Column::new("mach", "-", F::Fixed(4), "Mach number M = V_TAS/a, V_TAS = V_EAS/√σ, ISA at the case's altitude (docs/method.md §2.2)").input(), move |i| slope(i).0.into()),
         Spec::value(Column::new("cl_alpha", "1/rad", F::Fixed(4), "Airplane lift slope a(M) = cl_alpha × CLα(M)/CLα(0), DATCOM/Helmbold 2πA/(2 + √(A²(β² + tan²Λc/2) + 4)), β = √(1 − M²) Prandtl–Glauert (14 CFR 25.321(b); docs/method.md §3.13): the slope of the case's gust formula").input(), move |i| slope(i).1.into()),
     ];

@@ -29,6 +29,7 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
         gust_method: _,
         mass_cases: _,
         compressibility: _,
+        tail_balance: _,
         span_m: _,
         // stations: their half-chord sweep is kept (docs/method.md §3.13), the rest left out
         // left out: mutated below
@@ -117,7 +118,15 @@ fn fields_kept_change_the_inputs_and_the_envelope() {
     let ac = baruna();
     let (inputs, env) = (EnvelopeInputs::of(&ac), build(&ac).unwrap());
     type Change = (&'static str, fn(&mut Aircraft));
-    let changes: [Change; 9] = [
+    let changes: [Change; 10] = [
+        ("tail balance", |a| {
+            a.tail_balance = Some(wingbox::model::TailBalance {
+                x_cg_fwd_m: 2.0,
+                x_cg_aft_m: 3.0,
+                tail_arm_m: 20.0,
+                x_ac_wb_m: None,
+            })
+        }),
         ("span", |a| a.span_m *= 1.1),
         ("compressibility", |a| a.compressibility = wingbox::model::Compressibility::None),
         ("half-chord sweep", |a| {

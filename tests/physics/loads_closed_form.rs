@@ -7,7 +7,15 @@ use wingbox::model::example::rectangular_wing;
 use wingbox::model::{Aircraft, CaseKind, LoadCase, PointMass, G0_MPS2, RHO0_KG_M3};
 
 fn case(n: f64, v: f64) -> LoadCase {
-    LoadCase { id: "test".into(), mass_case: 0, n_limit: n, v_eas_mps: v, altitude_m: 0.0, kind: CaseKind::Explicit }
+    LoadCase {
+        id: "test".into(),
+        mass_case: 0,
+        n_limit: n,
+        v_eas_mps: v,
+        altitude_m: 0.0,
+        kind: CaseKind::Explicit,
+        x_cg_m: None,
+    }
 }
 
 /// Half-wing lift per unit span of a uniformly loaded trimmed wing: w = n W f / (2 s).

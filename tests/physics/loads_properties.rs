@@ -10,7 +10,15 @@ use wingbox::model::example::rectangular_wing;
 use wingbox::model::{CaseKind, LoadCase, PointMass, G0_MPS2};
 
 fn case(n: f64) -> LoadCase {
-    LoadCase { id: "p".into(), mass_case: 0, n_limit: n, v_eas_mps: 120.0, altitude_m: 0.0, kind: CaseKind::Explicit }
+    LoadCase {
+        id: "p".into(),
+        mass_case: 0,
+        n_limit: n,
+        v_eas_mps: 120.0,
+        altitude_m: 0.0,
+        kind: CaseKind::Explicit,
+        x_cg_m: None,
+    }
 }
 
 /// Simpson on each segment of f(y) built from linear station values.

@@ -21,6 +21,7 @@ mod envelope_mach;
 mod envelope_properties;
 mod loads_closed_form;
 mod loads_properties;
+mod loads_tail_balance;
 mod sizing_equations;
 mod stiffness_box;
 mod structure;

@@ -8,7 +8,15 @@ use wingbox::model::example::rectangular_wing;
 use wingbox::model::{Aircraft, CaseKind, LoadCase, MassFactors, PointMass};
 
 fn case(n: f64) -> LoadCase {
-    LoadCase { id: "c".into(), mass_case: 0, n_limit: n, v_eas_mps: 100.0, altitude_m: 0.0, kind: CaseKind::Explicit }
+    LoadCase {
+        id: "c".into(),
+        mass_case: 0,
+        n_limit: n,
+        v_eas_mps: 100.0,
+        altitude_m: 0.0,
+        kind: CaseKind::Explicit,
+        x_cg_m: None,
+    }
 }
 
 /// A wing so lightly loaded that every component sits at its minimum gauge: its box is known.

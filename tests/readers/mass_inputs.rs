@@ -1,6 +1,6 @@
 //! Issue 15 item 10 on the input side: overlapping tanks are an error located at the cell,
 //! the PointMasses `pitch_inertia` column is read in its unit, and `lift_scaling = as-given`
-//! is refused with generated cases.
+//! is refused with generated cases; the tail balance inputs of issue 17 item 3.
 
 use crate::common::workspace::{baruna_csv_in, baruna_csv_with};
 use wingbox::input::read_input;
@@ -74,4 +74,26 @@ fn as_given_lift_is_refused_with_generated_cases() {
         std::fs::read_to_string(explicit.join("Aircraft.csv")).unwrap().replace("cases,generated,", "cases,explicit,");
     std::fs::write(explicit.join("Aircraft.csv"), text).unwrap();
     assert!(read_input(&explicit).is_ok());
+}
+
+#[test]
+fn the_tail_balance_needs_its_three_inputs_and_yields_to_wing_lift_fraction() {
+    // issue 17 item 3: x_cg_fwd, x_cg_aft and tail_arm together, or none
+    let tmp = tempfile::tempdir().unwrap();
+    let e = error_of(&baruna_csv_with(&tmp.path().join("a"), "x_cg_fwd,2.4,m,\n"));
+    assert!(e.contains("parameter 'x_cg_fwd' is given without x_cg_aft and tail_arm"), "{e}");
+    let e = error_of(&baruna_csv_with(&tmp.path().join("b"), "x_cg_fwd,3.0,m,\nx_cg_aft,2.0,m,\ntail_arm,20,m,\n"));
+    assert!(e.contains("x_cg_fwd = 3 m is aft of x_cg_aft = 2 m"), "{e}");
+    let full = "x_cg_fwd,2.0,m,\nx_cg_aft,3.0,m,\ntail_arm,20,m,\n";
+    let ac = read_input(&baruna_csv_with(&tmp.path().join("c"), full)).unwrap().aircraft;
+    let t = ac.tail_balance.expect("tail balance");
+    assert_eq!((t.x_cg_fwd_m, t.x_cg_aft_m, t.tail_arm_m, t.x_ac_wb_m), (2.0, 3.0, 20.0, None));
+    let read =
+        read_input(&baruna_csv_with(&tmp.path().join("d"), &format!("{full}wing_lift_fraction,1.0,,\n"))).unwrap();
+    assert!(read.aircraft.tail_balance.is_none());
+    assert!(read
+        .aircraft
+        .warnings
+        .iter()
+        .any(|w| w.contains("wing_lift_fraction is given: it overrides the tail balance")));
 }
