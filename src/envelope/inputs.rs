@@ -32,6 +32,8 @@ pub struct EnvelopeInputs {
     compressibility: Compressibility,
     /// The tail balance doubles the generated cases (two centre-of-gravity limits).
     tail_balance: Option<crate::model::TailBalance>,
+    /// The ground cases join the matrix.
+    ground: crate::model::GroundFactors,
     span_m: f64,
     tan_sweep_half_chord: f64,
 }
@@ -58,6 +60,7 @@ impl EnvelopeInputs {
             mass_cases: ac.mass_cases.clone(),
             compressibility: ac.compressibility,
             tail_balance: ac.tail_balance,
+            ground: ac.ground,
             span_m: ac.span_m,
             tan_sweep_half_chord: super::compressibility::half_chord_sweep_tan(&ac.stations),
         }

@@ -16,6 +16,9 @@
 //! | `GUST-TUNED+VC`, `GUST-TUNED-VC` | `gust_method` tuned-discrete or both | 1 ± Δn_tuned at VC (25.341(a)) | `TunedGustPositive`/`TunedGustNegative` |
 //! | `GUST-TUNED+VD`, `GUST-TUNED-VD` | | 1 ± Δn_tuned at VD | |
 //!
+//! | `TAXI` | after every diagram, per mass case, when `taxi_factor` is given | the 25.491 taxi factor, V = 0 | `Taxi` |
+//! | `LAND` | per mass case not above MLW, when `landing_factor` is given | the 25.473 inertia factor, V = 0 | `Landing` |
+//!
 //! The Pratt `GUST±` rows are generated for `gust_method` pratt or both (so `pratt` gives the
 //! matrix of before the tuned gust existed), and for tuned-discrete when a tuned gust could not
 //! be computed. The tuned gradient H is not part of the id — it
@@ -100,5 +103,31 @@ pub fn generated_cases(ac: &Aircraft, diagrams: &[VnDiagram]) -> Vec<LoadCase> {
             push(&format!("GUST-TUNED-{s}"), t.v_eas_mps, 1.0 - t.delta_n, CaseKind::TunedGustNegative);
         }
     }
+    ground_cases(ac, &mut cases);
     cases
+}
+
+/// The inertia-only ground cases (docs/method.md §4.3), after the flight cases: `TAXI-<mass
+/// case>-0m` at the 25.491 taxi factor for every mass case, `LAND-<mass case>-0m` at the 25.473
+/// landing factor for every mass case not above the MLW (every one without an MLW); each family
+/// only when its factor is given. V = 0 (on the ground: no lift, no pitching moment).
+fn ground_cases(ac: &Aircraft, cases: &mut Vec<LoadCase>) {
+    let families = [("TAXI", ac.ground.taxi, CaseKind::Taxi), ("LAND", ac.ground.landing, CaseKind::Landing)];
+    for (tag, factor, kind) in families {
+        let Some(n_limit) = factor else { continue };
+        for (i, mc) in ac.mass_cases.iter().enumerate() {
+            if kind == CaseKind::Landing && ac.mlw_kg.is_some_and(|mlw| mc.mass_kg > mlw * (1.0 + 1e-12)) {
+                continue;
+            }
+            cases.push(LoadCase {
+                id: case_id(tag, &mc.name, 0.0),
+                mass_case: i,
+                n_limit,
+                v_eas_mps: 0.0,
+                altitude_m: 0.0,
+                kind,
+                x_cg_m: None,
+            });
+        }
+    }
 }

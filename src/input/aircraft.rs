@@ -77,7 +77,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
     let cases_mode = choice(&p, &at, "cases", CasesMode::parse, CasesMode::Generated)?;
     let gust_method = choice(&p, &at, "gust_method", GustMethod::parse, GustMethod::default_for(regulation))?;
     let compressibility = choice(&p, &at, "compressibility", Compressibility::parse, Compressibility::Datcom)?;
-    let tail_balance = tail_balance(&p, &at, &mut warnings)?;
+    let (tail_balance, ground) = case_family_inputs(&p, &at, &mut warnings)?;
     let side_of_body_m = p.value("side_of_body", &at)?;
     let carry_over_lift = choice(&p, &at, "carry_over_lift", CarryOverLift::parse, CarryOverLift::Body)?;
     let kink_angle_rad = p.value("kink_angle", &at)?;
@@ -131,6 +131,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         gust_method,
         compressibility,
         tail_balance,
+        ground,
         side_of_body_m,
         carry_over_lift,
         kink_angle_rad,
@@ -308,6 +309,18 @@ fn check_tip(stations: &[Station], t: &Table, semi_span: f64, warnings: &mut Vec
         ));
     }
     Ok(())
+}
+
+/// The inputs of the issue-17 case families: the tail balance ([`tail_balance`]) and the
+/// ground-case factors `taxi_factor`, `landing_factor` (docs/method.md §4.3, §5.11).
+fn case_family_inputs(
+    p: &Parameters,
+    at: &Location,
+    warnings: &mut Vec<String>,
+) -> Result<(Option<TailBalance>, crate::model::GroundFactors), InputError> {
+    let ground =
+        crate::model::GroundFactors { taxi: p.checked("taxi_factor", at)?, landing: p.checked("landing_factor", at)? };
+    Ok((tail_balance(p, at, warnings)?, ground))
 }
 
 /// The tail balance of `x_cg_fwd`, `x_cg_aft`, `tail_arm` and `x_ac_wb` (docs/method.md §5.11):

@@ -20,6 +20,9 @@ pub struct CaseLoads {
 /// The lift scale k \[Pa\] with l(y) = k·cl(y)·c(y): with `trim`, k = L_wing/(2∫cl·c dy) so the
 /// two panels carry [`wing_lift_n`] (docs/design.md §4); with `as-given`, k = q.
 pub fn lift_scale_pa(ac: &Aircraft, basis: &LoadBasis, case: &LoadCase) -> f64 {
+    if case.kind.inertia_only() {
+        return 0.0;
+    }
     match ac.lift_scaling {
         LiftScaling::Trim => wing_lift_n(ac, basis, case) / (2.0 * basis.lift_shape_integral_m2),
         LiftScaling::AsGiven => case.dynamic_pressure_pa(),
@@ -29,6 +32,9 @@ pub fn lift_scale_pa(ac: &Aircraft, basis: &LoadBasis, case: &LoadCase) -> f64 {
 /// The limit lift of the two wing panels of `case` \[N\]: n·W·f (`wing_lift_fraction` f), or,
 /// for a case at a centre of gravity of the tail balance, n·W − L_tail ([`tail_load_n`]).
 pub fn wing_lift_n(ac: &Aircraft, basis: &LoadBasis, case: &LoadCase) -> f64 {
+    if case.kind.inertia_only() {
+        return 0.0;
+    }
     let nw = case.n_limit * ac.mass_cases[case.mass_case].mass_kg * G0_MPS2;
     match (case.x_cg_m, &ac.tail_balance) {
         (Some(x_cg_m), Some(t)) => nw - tail_load_n(t, basis, case, x_cg_m, nw),
@@ -84,7 +90,8 @@ pub fn case_loads_into(ac: &Aircraft, basis: &LoadBasis, trig: &SweepTrig, case:
     let sf = ac.safety_factor;
     let k = lift_scale_pa(ac, basis, case) * sf;
     let n = case.n_limit * sf;
-    let q = case.dynamic_pressure_pa() * sf;
+    // ground cases: inertia only, no section pitching moment (docs/method.md §4.3)
+    let q = if case.kind.inertia_only() { 0.0 } else { case.dynamic_pressure_pa() * sf };
     out.v_n.resize(n_st, 0.0);
     out.m_nm.resize(n_st, 0.0);
     out.t_nm.resize(n_st, 0.0);

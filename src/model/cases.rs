@@ -24,6 +24,18 @@ pub enum CaseKind {
     TunedGustPositive,
     /// 25.341(a) tuned discrete gust, negative.
     TunedGustNegative,
+    /// 25.491 taxi: the dynamic factor on the 1 g inertia, no lift (docs/method.md §4.3).
+    Taxi,
+    /// 25.473 landing: the limit inertia factor, no lift on the wing (docs/method.md §4.3).
+    Landing,
+}
+
+impl CaseKind {
+    /// Whether the case loads the wing by inertia only (ground cases: no lift, no section
+    /// pitching moment).
+    pub fn inertia_only(self) -> bool {
+        matches!(self, CaseKind::Taxi | CaseKind::Landing)
+    }
 }
 
 /// A symmetric flight load case (limit load factor; ultimate = n × safety factor).

@@ -682,6 +682,26 @@ pub const CATALOGUE: &[Param] = &[
     .inputs("m", "Wing–body aerodynamic centre (Stations' x axis)")
     .envelope()
     .get(|ac| F::Optional(ac.tail_balance.and_then(|t| t.x_ac_wb_m))),
+    Param::new(
+        "taxi_factor",
+        Number(D::Dimensionless),
+        Absent,
+        "25.491 taxi: dynamic factor on the 1 g inertia, no lift (given: TAXI cases for every mass case)",
+    )
+    .range(Range::Positive)
+    .inputs("-", "25.491 taxi dynamic factor on the 1 g inertia (TAXI cases, inertia only)")
+    .envelope()
+    .get(|ac| F::Optional(ac.ground.taxi)),
+    Param::new(
+        "landing_factor",
+        Number(D::Dimensionless),
+        Absent,
+        "25.473 landing: limit inertia load factor at the wing, no lift (given: LAND cases for the mass cases up to MLW)",
+    )
+    .range(Range::Positive)
+    .inputs("-", "25.473 landing limit inertia factor (LAND cases, inertia only)")
+    .envelope()
+    .get(|ac| F::Optional(ac.ground.landing)),
 ];
 
 fn set_number(field: &mut f64, v: &FieldValue) {

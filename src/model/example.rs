@@ -83,6 +83,7 @@ pub fn rectangular_wing(n_stations: usize) -> Aircraft {
         gust_method: GustMethod::Pratt,
         compressibility: crate::model::Compressibility::None,
         tail_balance: None,
+        ground: Default::default(),
         side_of_body_m: 0.0,
         carry_over_lift: crate::model::CarryOverLift::Body,
         kink_angle_rad: crate::model::catalogue::DEFAULT_KINK_ANGLE_RAD,

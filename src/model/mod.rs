@@ -110,6 +110,16 @@ pub struct TailBalance {
     pub x_ac_wb_m: Option<f64>,
 }
 
+/// The load factors of the inertia-only ground cases (Aircraft `taxi_factor`,
+/// `landing_factor`; docs/method.md §4.3); `None`: that family is not generated.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct GroundFactors {
+    /// 25.491 taxi: dynamic factor on the 1 g inertia [-].
+    pub taxi: Option<f64>,
+    /// 25.473 landing: limit inertia load factor at the wing [-].
+    pub landing: Option<f64>,
+}
+
 /// Who carries the lift inboard of the side of body (the carry-over lift of the body).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -479,6 +489,9 @@ pub struct Aircraft {
     pub compressibility: Compressibility,
     /// The tail balance at two centre-of-gravity limits, when given (else `wing_lift_fraction`).
     pub tail_balance: Option<TailBalance>,
+    /// Ground cases (docs/method.md §4.3): the 25.491 taxi factor and the 25.473 landing
+    /// inertia factor, each generating its inertia-only cases when given.
+    pub ground: GroundFactors,
     /// Spanwise position of the side of body \[m\] (0: the wing is a cantilever from the
     /// centreline): inboard of it the centre box carries the bending across while the
     /// side-of-body frames react shear and torque (docs/method.md §5.10).

@@ -30,6 +30,7 @@ fn left_out_fields_are_mutated(ac: &Aircraft) -> Vec<(&'static str, Aircraft)> {
         mass_cases: _,
         compressibility: _,
         tail_balance: _,
+        ground: _,
         span_m: _,
         // stations: their half-chord sweep is kept (docs/method.md §3.13), the rest left out
         // left out: mutated below
@@ -118,7 +119,8 @@ fn fields_kept_change_the_inputs_and_the_envelope() {
     let ac = baruna();
     let (inputs, env) = (EnvelopeInputs::of(&ac), build(&ac).unwrap());
     type Change = (&'static str, fn(&mut Aircraft));
-    let changes: [Change; 10] = [
+    let changes: [Change; 11] = [
+        ("ground", |a| a.ground.taxi = Some(2.0)),
         ("tail balance", |a| {
             a.tail_balance = Some(wingbox::model::TailBalance {
                 x_cg_fwd_m: 2.0,

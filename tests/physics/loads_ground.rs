@@ -1,0 +1,61 @@
+//! Issue 17 item 8: the inertia-only ground cases (docs/method.md §4.3): taxi at the 25.491
+//! dynamic factor and landing at the 25.473 inertia factor, on Baruna-1.
+
+use crate::common::{baruna, rel};
+use wingbox::envelope::build;
+use wingbox::loads;
+use wingbox::model::CaseKind;
+
+#[test]
+fn taxi_is_the_one_g_inertia_times_the_factor() {
+    let mut ac = baruna();
+    ac.ground.taxi = Some(2.0);
+    let env = build(&ac).unwrap();
+    let taxi: Vec<_> = env.cases.iter().filter(|c| c.kind == CaseKind::Taxi).collect();
+    let ids: Vec<&str> = taxi.iter().map(|c| c.id.as_str()).collect();
+    assert_eq!(ids, ["TAXI-MTOW-0m", "TAXI-MZFW-0m"]);
+    assert!(taxi.iter().all(|c| c.n_limit == 2.0 && c.v_eas_mps == 0.0));
+    let l = loads::compute(&ac, &env.cases);
+    let i = env.cases.iter().position(|c| c.id == "TAXI-MTOW-0m").unwrap();
+    // no lift, no pitching moment: V = SF · n · V_inertia(1 g), M likewise (unswept box:
+    // M = M_x), station by station (the issue's "1 g inertia times the factor")
+    let b = &l.bases[0];
+    let sf = ac.safety_factor;
+    for s in 0..ac.stations.len() {
+        let v = sf * 2.0 * b.inertia.v[s];
+        assert!((l.cases[i].v_n[s] - v).abs() <= 1e-9 * v.abs().max(1.0), "V at {s}");
+        let m = sf * 2.0 * b.inertia.mx[s];
+        assert!((l.cases[i].m_nm[s] - m).abs() <= 1e-9 * m.abs().max(1.0), "M at {s}");
+    }
+    // at the side of body it is the down-bending of the masses outboard at 2 g: beyond the
+    // −1 g maneuver's there (which has lift relieving it)
+    let sob = ac.stations.iter().position(|st| st.y_m == 2.5).unwrap();
+    let nhaa = env.cases.iter().position(|c| c.id == "NHAA-MTOW-0m").unwrap();
+    assert!(l.cases[i].m_nm[sob] < l.cases[nhaa].m_nm[sob], "{} vs {}", l.cases[i].m_nm[sob], l.cases[nhaa].m_nm[sob]);
+    // the half wing's weight at 2 g: the shear just outboard of the root equals SF·2·g·(all
+    // half-wing masses) when the wing is a cantilever from the centreline (side_of_body = 0)
+    let mut cantilever = ac.clone();
+    cantilever.side_of_body_m = 0.0;
+    let lc = loads::compute(&cantilever, &env.cases[i..=i]);
+    let bc = &lc.bases[0];
+    let total_kg = bc.wing_mass_kg + bc.fuel_mass_kg + bc.point_mass_kg;
+    assert!(rel(lc.cases[0].v_n[0], -sf * 2.0 * wingbox::model::G0_MPS2 * total_kg) < 1e-9);
+}
+
+#[test]
+fn landing_cases_are_the_mass_cases_up_to_mlw() {
+    let mut ac = baruna();
+    ac.ground.landing = Some(1.8);
+    ac.mlw_kg = Some(100_000.0);
+    let env = build(&ac).unwrap();
+    let ids: Vec<&str> = env.cases.iter().filter(|c| c.kind == CaseKind::Landing).map(|c| c.id.as_str()).collect();
+    // MTOW 144 560 kg is above the MLW: only MZFW (93 338 kg) lands
+    assert_eq!(ids, ["LAND-MZFW-0m"]);
+    ac.mlw_kg = None;
+    let env = build(&ac).unwrap();
+    assert_eq!(env.cases.iter().filter(|c| c.kind == CaseKind::Landing).count(), 2);
+    // inertia only: the lift scale is zero whatever lift_scaling says
+    let c = env.cases.iter().find(|c| c.kind == CaseKind::Landing).unwrap();
+    let l = loads::compute(&ac, std::slice::from_ref(c));
+    assert_eq!(loads::lift_scale_pa(&ac, &l.bases[c.mass_case], c), 0.0);
+}
