@@ -64,6 +64,8 @@ pub enum Dimension {
     Frequency,
     /// m/s²
     Acceleration,
+    /// kg m² (a mass moment of inertia)
+    MassInertia,
 }
 
 impl Dimension {
@@ -88,6 +90,7 @@ impl Dimension {
             Dimension::Time => "s",
             Dimension::Frequency => "Hz",
             Dimension::Acceleration => "m/s2",
+            Dimension::MassInertia => "kg m2",
         }
     }
     /// A word for messages ("a length").
@@ -111,6 +114,7 @@ impl Dimension {
             Dimension::Time => "a time",
             Dimension::Frequency => "a frequency",
             Dimension::Acceleration => "an acceleration",
+            Dimension::MassInertia => "a mass moment of inertia",
         }
     }
 }

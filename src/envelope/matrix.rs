@@ -10,11 +10,14 @@
 //! | `NHAA` | corner H | n_neg at the negative stall corner | `Nhaa` |
 //! | `NLAA` | corner F | n_neg at VC | `Nlaa` |
 //! | `NLAA-VD` | corner E | negative factor at VD (0 part25/normal/custom, −1 utility/acrobatic) | `Nlaa` |
-//! | `GUST+VB`, `GUST-VB` | only when VB is given | 1 ± Δn at VB | `GustPositive`/`GustNegative` |
+//! | `GUST+VB`, `GUST-VB` | whenever the diagram has a VB: given, or derived for part25 (25.335(d)) | 1 ± Δn(66 ft/s) at VB | `GustPositive`/`GustNegative` |
 //! | `GUST+VC`, `GUST-VC` | | 1 ± Δn at VC | |
 //! | `GUST+VD`, `GUST-VD` | | 1 ± Δn at VD | |
 //! | `GUST-TUNED+VC`, `GUST-TUNED-VC` | `gust_method` tuned-discrete or both | 1 ± Δn_tuned at VC (25.341(a)) | `TunedGustPositive`/`TunedGustNegative` |
 //! | `GUST-TUNED+VD`, `GUST-TUNED-VD` | | 1 ± Δn_tuned at VD | |
+//!
+//! | `TAXI` | after every diagram, per mass case, when `taxi_factor` is given | the 25.491 taxi factor, V = 0 | `Taxi` |
+//! | `LAND` | per mass case not above MLW, when `landing_factor` is given | the 25.473 inertia factor, V = 0 | `Landing` |
 //!
 //! The Pratt `GUST±` rows are generated for `gust_method` pratt or both (so `pratt` gives the
 //! matrix of before the tuned gust existed), and for tuned-discrete when a tuned gust could not
@@ -22,7 +25,9 @@
 //! moves with every input — but is in the diagram (`tuned_vc.h_tuned`) and the `gust` verb.
 //!
 //! Ids are `<tag>-<mass case>-<altitude rounded to whole metres>m`, e.g. `PHAA-MTOW-0m`,
-//! `PLAA-MZFW-6000m`, `GUST+VC-MTOW-0m`, `GUST-TUNED+VC-MTOW-0m`.
+//! `PLAA-MZFW-6000m`, `GUST+VC-MTOW-0m`, `GUST-TUNED+VC-MTOW-0m`. With a tail balance
+//! (`tail_arm`, `x_cg_fwd`, `x_cg_aft`) every case is generated twice, at the forward and the
+//! aft centre of gravity, its id ending in `-FWD` or `-AFT` (`PHAA-MTOW-0m-FWD`).
 //!
 //! `NLAA-VD` is kept even at n = 0: with no lift and no inertia it carries only the section
 //! pitching moment at the highest dynamic pressure, which can be the most nose-down torsion
@@ -42,6 +47,15 @@ pub fn case_id(tag: &str, mass_case: &str, altitude_m: f64) -> String {
     format!("{tag}-{mass_case}-{}", altitude_tag(altitude_m))
 }
 
+/// The centre-of-gravity limits each case is generated at, with their id suffix: `-FWD` and
+/// `-AFT` with a tail balance (docs/method.md §5.11), else one case without a suffix.
+fn cg_limits(ac: &Aircraft) -> Vec<(Option<f64>, &'static str)> {
+    match &ac.tail_balance {
+        Some(t) => vec![(Some(t.x_cg_fwd_m), "-FWD"), (Some(t.x_cg_aft_m), "-AFT")],
+        None => vec![(None, "")],
+    }
+}
+
 /// The generated load cases of every diagram, in the order of the module table. `ac` is the
 /// aircraft the diagrams were built for; ids use its mass-case names.
 ///
@@ -56,15 +70,19 @@ pub fn generated_cases(ac: &Aircraft, diagrams: &[VnDiagram]) -> Vec<LoadCase> {
     let mut cases = Vec::with_capacity(diagrams.len() * 11);
     for d in diagrams {
         let name = ac.mass_cases.get(d.mass_case_index).map(|m| m.name.as_str()).unwrap_or(d.mass_case.as_str());
+        let limits = cg_limits(ac);
         let mut push = |tag: &str, v_eas_mps: f64, n_limit: f64, kind: CaseKind| {
-            cases.push(LoadCase {
-                id: case_id(tag, name, d.altitude_m),
-                mass_case: d.mass_case_index,
-                n_limit,
-                v_eas_mps,
-                altitude_m: d.altitude_m,
-                kind,
-            });
+            for &(x_cg_m, suffix) in &limits {
+                cases.push(LoadCase {
+                    id: format!("{}{suffix}", case_id(tag, name, d.altitude_m)),
+                    mass_case: d.mass_case_index,
+                    n_limit,
+                    v_eas_mps,
+                    altitude_m: d.altitude_m,
+                    kind,
+                    x_cg_m,
+                });
+            }
         };
         push("PHAA", d.va_eas_mps, d.n_pos, CaseKind::Phaa);
         push("PLAA", d.vd_eas_mps, d.n_pos, CaseKind::Plaa);
@@ -74,9 +92,6 @@ pub fn generated_cases(ac: &Aircraft, diagrams: &[VnDiagram]) -> Vec<LoadCase> {
         // Pratt cases also stand in when a tuned gust could not be computed (a warning says so).
         if ac.gust_method.pratt() || d.tuned_vc.is_none() || d.tuned_vd.is_none() {
             for g in d.gust_lines() {
-                if g.speed == super::gust::GustSpeed::Vb && !d.vb_given {
-                    continue;
-                }
                 let s = g.speed.name();
                 push(&format!("GUST+{s}"), g.v_eas_mps, 1.0 + g.delta_n, CaseKind::GustPositive);
                 push(&format!("GUST-{s}"), g.v_eas_mps, 1.0 - g.delta_n, CaseKind::GustNegative);
@@ -88,5 +103,31 @@ pub fn generated_cases(ac: &Aircraft, diagrams: &[VnDiagram]) -> Vec<LoadCase> {
             push(&format!("GUST-TUNED-{s}"), t.v_eas_mps, 1.0 - t.delta_n, CaseKind::TunedGustNegative);
         }
     }
+    ground_cases(ac, &mut cases);
     cases
+}
+
+/// The inertia-only ground cases (docs/method.md §4.3), after the flight cases: `TAXI-<mass
+/// case>-0m` at the 25.491 taxi factor for every mass case, `LAND-<mass case>-0m` at the 25.473
+/// landing factor for every mass case not above the MLW (every one without an MLW); each family
+/// only when its factor is given. V = 0 (on the ground: no lift, no pitching moment).
+fn ground_cases(ac: &Aircraft, cases: &mut Vec<LoadCase>) {
+    let families = [("TAXI", ac.ground.taxi, CaseKind::Taxi), ("LAND", ac.ground.landing, CaseKind::Landing)];
+    for (tag, factor, kind) in families {
+        let Some(n_limit) = factor else { continue };
+        for (i, mc) in ac.mass_cases.iter().enumerate() {
+            if kind == CaseKind::Landing && ac.mlw_kg.is_some_and(|mlw| mc.mass_kg > mlw * (1.0 + 1e-12)) {
+                continue;
+            }
+            cases.push(LoadCase {
+                id: case_id(tag, &mc.name, 0.0),
+                mass_case: i,
+                n_limit,
+                v_eas_mps: 0.0,
+                altitude_m: 0.0,
+                kind,
+                x_cg_m: None,
+            });
+        }
+    }
 }

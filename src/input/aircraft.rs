@@ -15,12 +15,23 @@ use crate::model::interpolate_station;
 use crate::model::{
     builtin_material, builtin_materials, default_cl_alpha_per_rad,
     material::{material_key, BASES},
-    Aircraft, BoxLayout, BucklingCoefficients, CarryOverLift, CasesMode, ComponentGauges, ComponentMaterials, FuelTank,
-    GustMethod, LiftScaling, LoadCaseSpec, MachinedPlate, MassCase, Material, MethodKind, PointMass, Regulation,
-    RibStiffeners, SpeedInputs, StandardGauges, Station, Stiffening,
+    Aircraft, BoxLayout, BucklingCoefficients, CarryOverLift, CasesMode, ComponentGauges, ComponentMaterials,
+    Compressibility, FuelTank, GustMethod, LiftScaling, LoadCaseSpec, MachinedPlate, MassCase, Material, MethodKind,
+    PointMass, Regulation, RibStiffeners, SpeedInputs, StandardGauges, Station, Stiffening, TailBalance,
 };
 
 pub use crate::model::limits::MAX_STATIONS;
+
+/// The stringers, ribs and stiffeners.
+fn stiffening(p: &Parameters, at: &Location) -> Result<Stiffening, InputError> {
+    Ok(Stiffening {
+        stringer_pitch_m: p.value("stringer_pitch", at)?,
+        stringer_area_m2: p.value("stringer_area", at)?,
+        rib_pitch_m: p.value("rib_pitch", at)?,
+        web_stiffener_pitch_m: p.checked("web_stiffener_pitch", at)?,
+        rib_stiffeners: rib_stiffeners(p, at)?,
+    })
+}
 
 /// The spar parameters: web design, uprights, caps (docs/method.md §7.4, §7.8).
 fn spar_design(p: &Parameters, at: &Location) -> Result<crate::model::SparDesign, InputError> {
@@ -60,13 +71,7 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
     let altitudes_m = p.checked_list("altitudes", &at)?.unwrap_or_default();
     let safety_factor = p.value("safety_factor", &at)?;
     let layout = box_layout(&p, &at)?;
-    let stiffening = Stiffening {
-        stringer_pitch_m: p.value("stringer_pitch", &at)?,
-        stringer_area_m2: p.value("stringer_area", &at)?,
-        rib_pitch_m: p.value("rib_pitch", &at)?,
-        web_stiffener_pitch_m: p.checked("web_stiffener_pitch", &at)?,
-        rib_stiffeners: rib_stiffeners(&p, &at)?,
-    };
+    let stiffening = stiffening(&p, &at)?;
     let materials = component_materials(&p, &at, &read_materials(sheets)?)?;
     let buckling = BucklingCoefficients {
         k_skin: p.value("k_skin", &at)?,
@@ -88,6 +93,8 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
     let method = choice(&p, &at, "method", MethodKind::parse, MethodKind::Standard)?;
     let cases_mode = choice(&p, &at, "cases", CasesMode::parse, CasesMode::Generated)?;
     let gust_method = choice(&p, &at, "gust_method", GustMethod::parse, GustMethod::default_for(regulation))?;
+    let compressibility = choice(&p, &at, "compressibility", Compressibility::parse, Compressibility::Datcom)?;
+    let (tail_balance, ground) = case_family_inputs(&p, &at, &mut warnings)?;
     let side_of_body_m = p.value("side_of_body", &at)?;
     let carry_over_lift = choice(&p, &at, "carry_over_lift", CarryOverLift::parse, CarryOverLift::Body)?;
     let kink_angle_rad = p.value("kink_angle", &at)?;
@@ -141,6 +148,9 @@ pub fn build_aircraft(sheets: &SheetSet, stem: &str, base_dir: &Path) -> Result<
         method,
         cases_mode,
         gust_method,
+        compressibility,
+        tail_balance,
+        ground,
         side_of_body_m,
         carry_over_lift,
         kink_angle_rad,
@@ -368,6 +378,58 @@ fn check_point_mass_cases(t: &Table, point_masses: &[PointMass], mass_cases: &[M
     Ok(())
 }
 
+/// The inputs of the issue-17 case families: the tail balance ([`tail_balance`]) and the
+/// ground-case factors `taxi_factor`, `landing_factor` (docs/method.md §4.3, §5.11).
+fn case_family_inputs(
+    p: &Parameters,
+    at: &Location,
+    warnings: &mut Vec<String>,
+) -> Result<(Option<TailBalance>, crate::model::GroundFactors), InputError> {
+    let ground =
+        crate::model::GroundFactors { taxi: p.checked("taxi_factor", at)?, landing: p.checked("landing_factor", at)? };
+    Ok((tail_balance(p, at, warnings)?, ground))
+}
+
+/// The tail balance of `x_cg_fwd`, `x_cg_aft`, `tail_arm` and `x_ac_wb` (docs/method.md §5.11):
+/// `None` when none of the first three is given; an error, located at the first one given,
+/// when only some are; the forward limit must not be aft of the aft one. A `wing_lift_fraction`
+/// given with them overrides the balance (a warning says so).
+fn tail_balance(p: &Parameters, at: &Location, warnings: &mut Vec<String>) -> Result<Option<TailBalance>, InputError> {
+    let names = ["x_cg_fwd", "x_cg_aft", "tail_arm"];
+    let mut values = [None; 3];
+    for (v, name) in values.iter_mut().zip(names) {
+        *v = p.checked(name, at)?;
+    }
+    let [Some(x_cg_fwd_m), Some(x_cg_aft_m), Some(tail_arm_m)] = values else {
+        if let Some(i) = values.iter().position(Option::is_some) {
+            let missing: Vec<&str> = names.iter().zip(&values).filter(|(_, v)| v.is_none()).map(|(n, _)| *n).collect();
+            return Err(InputError::new(
+                p.location_or(names[i], at),
+                format!(
+                    "parameter '{}' is given without {}: the tail balance needs x_cg_fwd, x_cg_aft and tail_arm",
+                    names[i],
+                    missing.join(" and ")
+                ),
+            ));
+        }
+        return Ok(None);
+    };
+    if x_cg_fwd_m > x_cg_aft_m {
+        return Err(InputError::new(
+            p.location_or("x_cg_fwd", at),
+            format!("x_cg_fwd = {x_cg_fwd_m} m is aft of x_cg_aft = {x_cg_aft_m} m (x is positive aft)"),
+        ));
+    }
+    if p.number("wing_lift_fraction")?.is_some() {
+        warnings.push(
+            "wing_lift_fraction is given: it overrides the tail balance of x_cg_fwd, x_cg_aft and tail_arm".into(),
+        );
+        return Ok(None);
+    }
+    let x_ac_wb_m = p.checked("x_ac_wb", at)?;
+    Ok(Some(TailBalance { x_cg_fwd_m, x_cg_aft_m, tail_arm_m, x_ac_wb_m }))
+}
+
 /// The tables of the optional sheets: tanks, point masses, mass cases, load cases, gauges.
 struct SheetLists {
     tanks: Vec<FuelTank>,
@@ -562,7 +624,19 @@ fn read_tanks(t: &Table, y_root: f64, y_tip: f64) -> Result<Vec<FuelTank>, Input
         if out.iter().any(|o| o.name.eq_ignore_ascii_case(&n)) {
             return Err(InputError::new(t.location(row, name), format!("tank '{n}' defined twice")));
         }
-        out.push(FuelTank { name: n, y_start_m: a.max(y_root), y_end_m: b.min(y_tip), capacity_kg: c, usable_frac: u });
+        let tank =
+            FuelTank { name: n, y_start_m: a.max(y_root), y_end_m: b.min(y_tip), capacity_kg: c, usable_frac: u };
+        if let Some(o) = out.iter().find(|o| o.overlaps(&tank, tol)) {
+            return Err(InputError::new(
+                t.location(row, ys),
+                format!(
+                    "tank '{}' ({a} … {b} m) overlaps tank '{}' ({} … {} m): a tank's fuel fills the box between \
+                     its ends, so two tanks cannot share a length of span (give inboard and outboard tanks end to end)",
+                    tank.name, o.name, o.y_start_m, o.y_end_m
+                ),
+            ));
+        }
+        out.push(tank);
     }
     Ok(out)
 }
@@ -578,6 +652,7 @@ fn read_point_masses(
     let ycol = t.require("y", "y [m]")?;
     let mcol = t.require("mass", "mass [kg]")?;
     let (xcol, xc_col, cases_col) = (t.find("x"), t.find("x_c"), t.find("cases"));
+    let inertia_col = t.find("pitch_inertia");
     let mut out = Vec::new();
     for row in &t.rows {
         let n = t.text(row, name)?.unwrap_or_else(|| format!("mass{}", out.len() + 1));
@@ -606,7 +681,15 @@ fn read_point_masses(
             }),
             None => None,
         };
-        out.push(PointMass { name: n, y_m: y.clamp(y_root, y_tip), x_m, mass_kg: m, cases });
+        let pitch_inertia_kgm2 = match inertia_col {
+            Some(c) => {
+                let v = t.number(row, c, D::MassInertia)?.unwrap_or(0.0);
+                check(t, row, c, v >= 0.0, || format!("expected a pitch inertia ≥ 0, found {v}"))?;
+                v
+            }
+            None => 0.0,
+        };
+        out.push(PointMass { name: n, y_m: y.clamp(y_root, y_tip), x_m, mass_kg: m, pitch_inertia_kgm2, cases });
     }
     Ok(out)
 }

@@ -243,7 +243,8 @@ pub const CATALOGUE: &[Param] = &[
     Param::new("span", Number(D::Length), Required, "full span (required)")
         .range(Range::Positive)
         .inputs("m", "Full span b")
-        .get(|ac| F::Number(ac.span_m)),
+        .get(|ac| F::Number(ac.span_m))
+        .envelope(),
     Param::new("mac", Number(D::Length), Derived("s_ref/span"), "mean chord of the gust formula (default s_ref/span)")
         .range(Range::Positive)
         .inputs("m", "Mean chord of the gust formula (default S/b)")
@@ -315,7 +316,7 @@ pub const CATALOGUE: &[Param] = &[
     Param::new(
         "vb",
         Number(D::Velocity),
-        Derived("part25: the 25.335(d)(1) minimum; others: none (VB gust cases only when given)"),
+        Derived("part25: the 25.335(d)(1) minimum; others: none (VB gust cases: part25 always, others when given)"),
         "design speed for maximum gust intensity, EAS",
     )
     .range(Range::Positive)
@@ -713,6 +714,68 @@ pub const CATALOGUE: &[Param] = &[
         "pratt, tuned-discrete or both (default both for part25, pratt otherwise)",
     )
     .envelope(),
+    // issue 17 (load cases): new parameters in one block
+    Param::new(
+        "compressibility",
+        Text,
+        Named("datcom"),
+        "datcom (lift slope a(M) = cl_alpha × the DATCOM/Helmbold ratio with Prandtl–Glauert and the half-chord sweep, 25.321(b)) or none (a = cl_alpha at every speed)",
+    )
+    .inputs("", "datcom or none: how the gust formulas' lift slope follows the Mach number")
+    .get(|ac| F::Text(ac.compressibility.name().into()))
+    .envelope(),
+    Param::new(
+        "x_cg_fwd",
+        Number(D::Length),
+        Absent,
+        "forward centre-of-gravity limit, in the Stations' x axis (with x_cg_aft and tail_arm: the tail balance, every case at both limits)",
+    )
+    .inputs("m", "Forward centre-of-gravity limit (Stations' x axis)")
+    .envelope()
+    .get(|ac| F::Optional(ac.tail_balance.map(|t| t.x_cg_fwd_m))),
+    Param::new("x_cg_aft", Number(D::Length), Absent, "aft centre-of-gravity limit, in the Stations' x axis")
+        .inputs("m", "Aft centre-of-gravity limit (Stations' x axis)")
+        .envelope()
+        .get(|ac| F::Optional(ac.tail_balance.map(|t| t.x_cg_aft_m))),
+    Param::new(
+        "tail_arm",
+        Number(D::Length),
+        Absent,
+        "distance from the wing–body aerodynamic centre to the horizontal tail's (the tail balance's lever arm)",
+    )
+    .range(Range::Positive)
+    .inputs("m", "Tail arm: wing–body aerodynamic centre to the horizontal tail's")
+    .envelope()
+    .get(|ac| F::Optional(ac.tail_balance.map(|t| t.tail_arm_m))),
+    Param::new(
+        "x_ac_wb",
+        Number(D::Length),
+        Derived("the centroid of the Stations lift shape at x_ac"),
+        "wing–body aerodynamic centre, in the Stations' x axis (default the centroid of the Stations lift shape at x_ac)",
+    )
+    .inputs("m", "Wing–body aerodynamic centre (Stations' x axis)")
+    .envelope()
+    .get(|ac| F::Optional(ac.tail_balance.and_then(|t| t.x_ac_wb_m))),
+    Param::new(
+        "taxi_factor",
+        Number(D::Dimensionless),
+        Absent,
+        "25.491 taxi: dynamic factor on the 1 g inertia, no lift (given: TAXI cases for every mass case)",
+    )
+    .range(Range::Positive)
+    .inputs("-", "25.491 taxi dynamic factor on the 1 g inertia (TAXI cases, inertia only)")
+    .envelope()
+    .get(|ac| F::Optional(ac.ground.taxi)),
+    Param::new(
+        "landing_factor",
+        Number(D::Dimensionless),
+        Absent,
+        "25.473 landing: limit inertia load factor at the wing, no lift (given: LAND cases for the mass cases up to MLW)",
+    )
+    .range(Range::Positive)
+    .inputs("-", "25.473 landing limit inertia factor (LAND cases, inertia only)")
+    .envelope()
+    .get(|ac| F::Optional(ac.ground.landing)),
 ];
 
 fn set_number(field: &mut f64, v: &FieldValue) {

@@ -15,7 +15,7 @@ pub(crate) mod planform;
 pub mod validate;
 
 pub use cases::{CaseKind, LoadCase};
-pub use mass::{FuelTank, MassCase, PointMass};
+pub use mass::{half_wing_fuel_kg, heaviest_fuel_mass_case, FuelTank, MassCase, PointMass};
 pub use material::{builtin_material, builtin_materials, Material};
 pub use origin::Origin;
 pub use planform::{
@@ -92,6 +92,32 @@ impl LiftScaling {
             LiftScaling::AsGiven => "as-given",
         }
     }
+}
+
+/// The horizontal tail's balancing load (Aircraft `x_cg_fwd`, `x_cg_aft`, `tail_arm`,
+/// `x_ac_wb`; docs/method.md §5.11): each generated case at both centre-of-gravity limits, the
+/// wing carrying n·W − L_tail.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TailBalance {
+    /// Forward centre-of-gravity limit \[m, the Stations' x axis\].
+    pub x_cg_fwd_m: f64,
+    /// Aft centre-of-gravity limit \[m\].
+    pub x_cg_aft_m: f64,
+    /// Distance from the wing–body aerodynamic centre to the tail's \[m\].
+    pub tail_arm_m: f64,
+    /// Wing–body aerodynamic centre \[m\]; `None`: the centroid of the Stations lift shape at
+    /// x_ac.
+    pub x_ac_wb_m: Option<f64>,
+}
+
+/// The load factors of the inertia-only ground cases (Aircraft `taxi_factor`,
+/// `landing_factor`; docs/method.md §4.3); `None`: that family is not generated.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct GroundFactors {
+    /// 25.491 taxi: dynamic factor on the 1 g inertia [-].
+    pub taxi: Option<f64>,
+    /// 25.473 landing: limit inertia load factor at the wing [-].
+    pub landing: Option<f64>,
 }
 
 /// Who carries the lift inboard of the side of body (the carry-over lift of the body).
@@ -228,6 +254,36 @@ impl GustMethod {
     /// Whether the tuned discrete-gust cases are generated.
     pub fn tuned(self) -> bool {
         matches!(self, GustMethod::TunedDiscrete | GustMethod::Both)
+    }
+}
+
+/// How the airplane lift-curve slope follows the Mach number (Aircraft `compressibility`,
+/// docs/method.md §3.13).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Compressibility {
+    /// a(M) = cl_alpha × the DATCOM/Helmbold ratio CLα(M)/CLα(0) with Prandtl–Glauert β and
+    /// the half-chord sweep (14 CFR 25.321(b)).
+    Datcom,
+    /// a = cl_alpha at every speed (the incompressible slope).
+    None,
+}
+
+impl Compressibility {
+    /// Parse a `compressibility` value.
+    pub fn parse(s: &str) -> Option<Compressibility> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "datcom" | "helmbold" | "prandtl-glauert" => Some(Compressibility::Datcom),
+            "none" | "off" => Some(Compressibility::None),
+            _ => None,
+        }
+    }
+    /// The name used in inputs and outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Compressibility::Datcom => "datcom",
+            Compressibility::None => "none",
+        }
     }
 }
 
@@ -498,6 +554,13 @@ pub struct Aircraft {
     pub cases_mode: CasesMode,
     /// Which gust cases join the generated matrix.
     pub gust_method: GustMethod,
+    /// How the lift-curve slope of the gust formulas follows the Mach number.
+    pub compressibility: Compressibility,
+    /// The tail balance at two centre-of-gravity limits, when given (else `wing_lift_fraction`).
+    pub tail_balance: Option<TailBalance>,
+    /// Ground cases (docs/method.md §4.3): the 25.491 taxi factor and the 25.473 landing
+    /// inertia factor, each generating its inertia-only cases when given.
+    pub ground: GroundFactors,
     /// Spanwise position of the side of body \[m\] (0: the wing is a cantilever from the
     /// centreline): inboard of it the centre box carries the bending across while the
     /// side-of-body frames react shear and torque (docs/method.md §5.10).

@@ -7,7 +7,15 @@ use wingbox::model::example::rectangular_wing;
 use wingbox::model::{Aircraft, CaseKind, LoadCase, PointMass, G0_MPS2, RHO0_KG_M3};
 
 fn case(n: f64, v: f64) -> LoadCase {
-    LoadCase { id: "test".into(), mass_case: 0, n_limit: n, v_eas_mps: v, altitude_m: 0.0, kind: CaseKind::Explicit }
+    LoadCase {
+        id: "test".into(),
+        mass_case: 0,
+        n_limit: n,
+        v_eas_mps: v,
+        altitude_m: 0.0,
+        kind: CaseKind::Explicit,
+        x_cg_m: None,
+    }
 }
 
 /// Half-wing lift per unit span of a uniformly loaded trimmed wing: w = n W f / (2 s).
@@ -43,7 +51,14 @@ fn point_mass_between_stations_steps_shear_and_kinks_moment() {
     let y_e = 3.7;
     let m_e = 1960.0;
     let mut with = base.clone();
-    with.point_masses.push(PointMass { name: "engine".into(), y_m: y_e, x_m: 0.85, mass_kg: m_e, cases: None });
+    with.point_masses.push(PointMass {
+        name: "engine".into(),
+        y_m: y_e,
+        x_m: 0.85,
+        mass_kg: m_e,
+        pitch_inertia_kgm2: 0.0,
+        cases: None,
+    });
     let c = case(2.0, 100.0);
     let a = loads::compute(&base, std::slice::from_ref(&c));
     let b = loads::compute(&with, &[c]);
