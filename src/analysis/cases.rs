@@ -1,8 +1,8 @@
 //! The load cases that size the wing: the explicit `LoadCases` of the input, the generated
 //! V-n/gust matrix, or both (Aircraft `cases`).
 
-use crate::envelope::{self, Envelope};
-use crate::error::Result;
+use crate::envelope::{self, Envelope, EnvelopeError};
+use crate::error::{Error, InputError, Result};
 use crate::model::{Aircraft, CaseKind, CasesMode, LoadCase};
 
 /// The explicit cases of `ac` as [`LoadCase`]s (their mass cases were checked on input).
@@ -62,9 +62,23 @@ pub fn checked_envelope(ac: &Aircraft) -> Result<Envelope> {
     if ac.gust_method.tuned() {
         check_speed_order(ac)?;
     }
-    let env = envelope::build(ac)?;
+    let env = envelope::build(ac).map_err(|e| located(e, ac))?;
     envelope::check_envelope(ac, &env, &ac.origin)?;
     Ok(env)
+}
+
+/// An envelope error at the cell (or row, or sheet) of the parameter it is about: the value
+/// cell of a given parameter, the Aircraft sheet for a missing one, the MassCases sheet when
+/// there is no mass case. A model built in code (no origin) keeps [`Error::Envelope`].
+fn located(e: EnvelopeError, ac: &Aircraft) -> Error {
+    if ac.origin.file.is_empty() {
+        return Error::Envelope(e);
+    }
+    let at = match e.parameter() {
+        Some(name) => ac.origin.parameter(name),
+        None => ac.origin.sheet("MassCases"),
+    };
+    Error::Input(InputError::new(at, format!("flight envelope: {e}")))
 }
 
 /// The flight envelope (unless only explicit cases are asked for) and the cases that size the

@@ -151,6 +151,56 @@ pub fn size_within(ac: &Aircraft, opts: &SizeOptions, limit: Option<&CaseLimit>)
     }
 }
 
+/// What [`check_before_sizing`] found: the method, the number of load cases `size` would
+/// run, and the warnings of the checks (the envelope's included).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Preflight {
+    /// The method that would run.
+    pub method: MethodKind,
+    /// Load cases of method `standard` (0 for `baruna-thesis`, which sizes the thesis rows).
+    pub load_cases: usize,
+    /// Warnings of the envelope and of its checks.
+    pub warnings: Vec<String>,
+}
+
+/// Every check that [`size`] runs before it sizes, and nothing more (`wingbox validate`): for
+/// method `standard` the thesis comparison (when the input has the thesis sheets), the flight
+/// envelope with its checks (the tuned-gust search included), the case selection, and the
+/// running loads with the lift-shape check; for `baruna-thesis` its sheets and the thesis
+/// sheet as printed. An input that passes sizes unless the sizing itself fails.
+pub fn check_before_sizing(ac: &Aircraft) -> Result<Preflight> {
+    match ac.method {
+        MethodKind::BarunaThesis => {
+            let legacy = thesis_inputs(ac)?;
+            comparison_of(ac)?;
+            baruna_thesis::compute(legacy, &Quirks::all_on())?;
+            Ok(Preflight { method: ac.method, load_cases: 0, warnings: vec![] })
+        }
+        MethodKind::Standard => {
+            comparison_of(ac)?;
+            let mut warnings = check_speed_order(ac)?;
+            let (envelope, cases) = load_cases(ac)?;
+            standard::require_cases(&cases)?;
+            standard::check_lift_shape(ac, &crate::loads::compute(ac, &cases))?;
+            if let Some(env) = envelope {
+                warnings.splice(0..0, env.warnings);
+            }
+            Ok(Preflight { method: ac.method, load_cases: cases.len(), warnings })
+        }
+    }
+}
+
+/// The thesis sheet's inputs, which method `baruna-thesis` needs.
+fn thesis_inputs(ac: &Aircraft) -> Result<&crate::model::legacy::LegacyInputs> {
+    ac.legacy.as_deref().ok_or_else(|| {
+        Error::Model(format!(
+            "{}: method baruna-thesis needs the Legacy and LegacyParameters sheets (the thesis rows and constants; \
+             see aircraft/baruna.xlsx)",
+            ac.origin.file
+        ))
+    })
+}
+
 /// Refuse more cases than `limit` allows, naming where they come from.
 fn check_case_limit(ac: &Aircraft, cases: &[crate::model::LoadCase], limit: &CaseLimit) -> Result<()> {
     if cases.len() <= limit.max_cases {
@@ -178,13 +228,7 @@ fn comparison_of(ac: &Aircraft) -> Result<Option<Vec<ComparisonRow>>> {
 
 /// Method `baruna-thesis`: the thesis sheet with the quirks of `opts`.
 fn size_thesis(ac: Aircraft, opts: &SizeOptions) -> Result<ThesisRun> {
-    let legacy = ac.legacy.clone().ok_or_else(|| {
-        Error::Model(format!(
-            "{}: method baruna-thesis needs the Legacy and LegacyParameters sheets (the thesis rows and constants; \
-             see aircraft/baruna.xlsx)",
-            ac.origin.file
-        ))
-    })?;
+    let legacy = thesis_inputs(&ac)?.clone();
     if opts.iterate.is_some() {
         return Err(Error::Usage("the loads ↔ mass iteration applies to method standard only".into()));
     }

@@ -1,6 +1,8 @@
 //! Why no flight envelope can be built for an aircraft (everything milder is a warning).
 
 /// An aircraft for which no V-n diagram exists: a required input is missing or unphysical.
+/// [`EnvelopeError::parameter`] names the Aircraft parameter (or sheet) to fix, so that the
+/// analysis can point at its cell.
 ///
 /// Everything the engineer may legitimately choose (a VA below VS1·√n, a VD below the code
 /// minimum, a missing `n_pos` for a UAV) is a warning in [`super::Envelope::warnings`]
@@ -10,7 +12,7 @@ pub enum EnvelopeError {
     /// VC is required for `part25` and `custom` (Part 23 derives the 23.335(a) minimum).
     #[error(
         "design cruise speed vc is not given: regulation {regulation} needs it \
-         (docs/design.md §4; only part23 derives the 23.335(a) minimum)"
+         (add the parameter row 'vc' with its unit, e.g. m/s or kt; only part23 derives the 23.335(a) minimum)"
     )]
     MissingVc {
         /// Regulation name.
@@ -58,4 +60,21 @@ pub enum EnvelopeError {
     /// No altitude inside the standard atmosphere.
     #[error("no altitude of the load-case matrix lies in the standard atmosphere (-5 000 m to 20 000 m)")]
     NoAltitudes,
+}
+
+impl EnvelopeError {
+    /// The `Aircraft` parameter the error is about (`None`: the MassCases sheet), for the cell
+    /// a message points at.
+    pub fn parameter(&self) -> Option<&str> {
+        match self {
+            EnvelopeError::MissingVc { .. } => Some("vc"),
+            EnvelopeError::NotPositive { quantity, .. } => Some(quantity),
+            EnvelopeError::VdNotAboveVc { .. } => Some("vd"),
+            EnvelopeError::MdNotAboveMc { .. } => Some("md"),
+            EnvelopeError::NPosNotAboveOne { .. } => Some("n_pos"),
+            EnvelopeError::NNegPositive { .. } => Some("n_neg"),
+            EnvelopeError::NoMassCases => None,
+            EnvelopeError::NoAltitudes => Some("altitudes"),
+        }
+    }
 }

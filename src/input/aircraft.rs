@@ -340,8 +340,9 @@ struct SheetLists {
     gauges: StandardGauges,
 }
 
-/// Read the optional sheets (`Fuel`, `PointMasses`, `MassCases`, `LoadCases`, `Gauges`); the
-/// mass cases default to MTOW with full tanks and, with an MZFW, MZFW with empty tanks.
+/// Read the optional sheets (`Fuel`, `PointMasses`, `MassCases`, `LoadCases`, `Gauges`), each
+/// absent or empty (header only) when not used; the mass cases default (no MassCases sheet, or
+/// one without rows) to MTOW with full tanks and, with an MZFW, MZFW with empty tanks.
 fn sheet_lists(
     sheets: &SheetSet,
     stations: &[Station],
@@ -360,7 +361,8 @@ fn sheet_lists(
         Some(t) => read_point_masses(t, stations, y_root, y_tip, warnings)?,
         None => vec![],
     };
-    let mass_cases = match sheets.table("MassCases")? {
+    // an empty MassCases sheet (the template's) is as good as none
+    let mass_cases = match sheets.table("MassCases")?.filter(|t| !t.rows.is_empty()) {
         Some(t) => read_mass_cases(&t, &tanks, mtow_kg)?,
         None => {
             let mut v = vec![MassCase { name: "MTOW".into(), mass_kg: mtow_kg, fuel_fill: vec![1.0; tanks.len()] }];
@@ -631,9 +633,6 @@ fn read_mass_cases(t: &Table, tanks: &[FuelTank], mtow_kg: f64) -> Result<Vec<Ma
             format!("mass case '{n}': the wing fuel of both wings ({fuel_kg:.1} kg) exceeds the aircraft mass ({m} kg)")
         })?;
         out.push(MassCase { name: n, mass_kg: m, fuel_fill: fill });
-    }
-    if out.is_empty() {
-        return Err(InputError::new(Location::sheet(&t.file, &t.sheet), "the MassCases sheet has no cases"));
     }
     Ok(out)
 }

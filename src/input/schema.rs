@@ -10,26 +10,60 @@ pub struct ColumnDoc {
     pub unit: &'static str,
     /// Meaning and default.
     pub meaning: &'static str,
+    /// Whether each row must fill it: `None` optional; `Some("")` required; `Some(alt)`
+    /// required unless `alt` is given instead (e.g. `eta [-]` for `y`). In a sheet that is
+    /// optional, "required" applies once the sheet has a row.
+    pub required: Option<&'static str>,
 }
 
 const fn c(key: &'static str, unit: &'static str, meaning: &'static str) -> ColumnDoc {
-    ColumnDoc { key, unit, meaning }
+    ColumnDoc { key, unit, meaning, required: None }
+}
+
+/// A column every row must fill (`alternative`: what may be given instead, or "").
+const fn r(key: &'static str, unit: &'static str, meaning: &'static str, alternative: &'static str) -> ColumnDoc {
+    ColumnDoc { key, unit, meaning, required: Some(alternative) }
+}
+
+impl ColumnDoc {
+    /// The header as the template writes it: `key [unit]`, or `key` for a text column.
+    pub fn header(&self) -> String {
+        if self.unit.is_empty() {
+            self.key.to_string()
+        } else {
+            format!("{} [{}]", self.key, self.unit)
+        }
+    }
+    /// "required", "required (or …)" or "optional", for the template's notes.
+    pub fn requirement(&self) -> String {
+        match self.required {
+            None => "optional".into(),
+            Some("") => "required".into(),
+            Some(alt) => format!("required (or {alt})"),
+        }
+    }
 }
 
 /// Columns of `Stations`, root first.
 pub const STATIONS: &[ColumnDoc] = &[
-    c(
+    r(
         "y",
         "m",
         "spanwise position from the aircraft centreline (or eta [-] = y/(b/2)); strictly increasing, root first",
+        "eta [-] = y/(b/2)",
     ),
-    c("chord", "m", "local chord"),
+    r("chord", "m", "local chord", ""),
     c("x_le", "m", "leading-edge x, aft positive (default 0)"),
-    c("cl", "-", "section lift coefficient; only its shape matters with lift_scaling = trim"),
+    r(
+        "cl",
+        "-",
+        "section lift coefficient; only its shape matters with lift_scaling = trim",
+        "the Aircraft parameter aero_file",
+    ),
     c("cm", "-", "section pitching-moment coefficient about x_ac, nose-up positive (default 0)"),
     c("x_ac", "-", "aerodynamic centre, fraction of chord (default 0.25)"),
-    c("h_front", "m", "front spar depth (or give t_c [-] for a NACA 4-digit thickness form)"),
-    c("h_rear", "m", "rear spar depth"),
+    r("h_front", "m", "front spar depth (or give t_c [-] for a NACA 4-digit thickness form)", "t_c [-], or an airfoil"),
+    r("h_rear", "m", "rear spar depth", "t_c [-], or an airfoil"),
     c("mass", "kg/m", "wing structure and systems mass per unit span (default 0)"),
     c("x_cg", "-", "chordwise centre of that mass, fraction of chord (default 0.40)"),
     c(
@@ -46,62 +80,63 @@ pub const STATIONS: &[ColumnDoc] = &[
 
 /// Columns of `Fuel`.
 pub const FUEL: &[ColumnDoc] = &[
-    c("tank", "", "tank name"),
-    c("y_start", "m", "inboard end"),
-    c("y_end", "m", "outboard end"),
-    c("capacity", "kg", "capacity of one side's tank"),
+    r("tank", "", "tank name", ""),
+    r("y_start", "m", "inboard end", ""),
+    r("y_end", "m", "outboard end", ""),
+    r("capacity", "kg", "capacity of one side's tank", ""),
     c("usable", "-", "usable fraction (default 1.0)"),
 ];
 
 /// Columns of `PointMasses`.
 pub const POINT_MASSES: &[ColumnDoc] = &[
-    c("name", "", "engine, store, gear …"),
-    c("y", "m", "spanwise position"),
+    r("name", "", "engine, store, gear …", ""),
+    r("y", "m", "spanwise position", ""),
     c("x", "m", "chordwise cg position, aft positive (or x_c [-], fraction of the local chord)"),
-    c("mass", "kg", "mass"),
+    r("mass", "kg", "mass", ""),
     c("cases", "", "mass cases that carry it, comma separated (default all)"),
 ];
 
 /// Columns of `MassCases`.
 pub const MASS_CASES: &[ColumnDoc] = &[
-    c("case", "", "mass-case name (MTOW, MZFW, …)"),
-    c("mass", "kg", "aircraft mass"),
+    r("case", "", "mass-case name (MTOW, MZFW, …)", ""),
+    r("mass", "kg", "aircraft mass", ""),
     c("fuel", "-", "fill fraction of every wing tank (or one column fuel:<tank> [-] per tank)"),
 ];
 
 /// Columns of `Materials`.
 pub const MATERIALS: &[ColumnDoc] = &[
-    c("name", "", "material name, used by skin_material etc."),
-    c("E", "GPa", "Young's modulus"),
+    r("name", "", "material name, used by skin_material etc.", ""),
+    r("E", "GPa", "Young's modulus", ""),
     c("G", "GPa", "shear modulus (default E/(2(1+nu)))"),
-    c("nu", "-", "Poisson's ratio"),
-    c("density", "kg/m3", "density"),
-    c("Fty", "MPa", "tensile yield strength"),
-    c("Ftu", "MPa", "tensile ultimate strength"),
+    r("nu", "-", "Poisson's ratio", ""),
+    r("density", "kg/m3", "density", ""),
+    r("Fty", "MPa", "tensile yield strength", ""),
+    r("Ftu", "MPa", "tensile ultimate strength", ""),
     c("Fcy", "MPa", "compressive yield strength (default Fty)"),
     c("Fsu", "MPa", "shear ultimate strength (default 0.6 Ftu)"),
+    c("basis", "", "allowables basis: A, B, S or typical (empty: not stated)"),
     c("source", "", "where the values come from"),
 ];
 
 /// Columns of `LoadCases`.
 pub const LOAD_CASES: &[ColumnDoc] = &[
-    c("case", "", "load-case name"),
-    c("mass_case", "", "mass case it applies to"),
-    c("n", "-", "limit load factor"),
-    c("v", "m/s", "equivalent airspeed"),
+    r("case", "", "load-case name", ""),
+    r("mass_case", "", "mass case it applies to", ""),
+    r("n", "-", "limit load factor", ""),
+    r("v", "m/s", "equivalent airspeed", ""),
     c("altitude", "m", "altitude (default 0)"),
 ];
 
 /// Columns of `Gauges`.
 pub const GAUGES: &[ColumnDoc] = &[
-    c("component", "", "skin, web, rib or all"),
-    c("t", "mm", "a standard gauge; sized thicknesses round up to the next one"),
+    r("component", "", "skin, web, rib or all", ""),
+    r("t", "mm", "a standard gauge; sized thicknesses round up to the next one", ""),
 ];
 
 /// Columns of the `Aircraft` sheet.
 pub const PARAMETER_TABLE: &[ColumnDoc] = &[
-    c("parameter", "", "parameter name"),
-    c("value", "", "value"),
+    r("parameter", "", "parameter name", ""),
+    r("value", "", "value", ""),
     c("unit", "", "unit of the value (empty = SI)"),
     c("note", "", "source or remark"),
 ];

@@ -230,10 +230,22 @@ impl Table {
         Ok(Table { file: file.to_string(), sheet: sheet.to_string(), header_row, columns, rows, rows_after_blank })
     }
 
-    /// Index (into `columns`) of the column with `key`.
+    /// Index (into `columns`) of the column with `key`. A column with a header but no value in
+    /// any row (the template's unused columns) is as good as none: `None`, so that its default
+    /// or alternative applies (an empty `h_front [m]` beside a filled `t_c [-]`).
     pub fn find(&self, key: &str) -> Option<usize> {
+        self.find_header(key).filter(|&i| !self.is_empty_column(i))
+    }
+
+    /// Index of the column headed `key`, filled or not.
+    fn find_header(&self, key: &str) -> Option<usize> {
         let k = normalise_key(key);
         self.columns.iter().position(|c| c.key == k)
+    }
+
+    /// True when the table has rows and column `col` is blank in every one of them.
+    fn is_empty_column(&self, col: usize) -> bool {
+        !self.rows.is_empty() && self.rows.iter().all(|r| r.cells.get(col).is_none_or(Cell::is_blank))
     }
 
     /// The column with `key`, or an error naming the sheet and the closest header.
@@ -244,6 +256,12 @@ impl Table {
     /// The error for a missing column `key` (shown as `example`), with a "did you mean" hint
     /// when a header is close to it.
     pub fn missing(&self, key: &str, example: &str) -> InputError {
+        if let Some(col) = self.find_header(key) {
+            return InputError::new(
+                self.header_location(col),
+                format!("column '{}' has no values: expected '{example}' filled in every row", self.columns[col].raw),
+            );
+        }
         let mut e = InputError::new(
             Location::sheet(&self.file, &self.sheet).with_row(self.header_row),
             format!("missing column '{example}'"),

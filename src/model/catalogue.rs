@@ -5,7 +5,7 @@
 //! Inputs sheet (`report`), the parameter table of docs/design.md §4 and the sweep all read it:
 //! adding a parameter is one entry here (and its use in the model).
 
-use crate::model::{Aircraft, Material};
+use crate::model::{Aircraft, Material, Regulation};
 use crate::si::Dimension;
 
 /// What kind of value a parameter takes.
@@ -640,6 +640,48 @@ pub const CATALOGUE: &[Param] = &[
     )
     .envelope(),
 ];
+
+/// When a parameter must be given: always (default [`DefaultValue::Required`]), for some
+/// regulations only ([`REQUIRED_BY_REGULATION`]), or never.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Requirement {
+    /// Optional: a default, a derived value or nothing.
+    Optional,
+    /// Required whatever the regulation.
+    Always,
+    /// Required for these regulations, with the reason (the rule that needs it).
+    For(&'static [Regulation], &'static str),
+}
+
+/// The parameters that one regulation needs and another derives (the template marks them;
+/// `wingbox validate` refuses their absence with the parameter's row): `vc` has no Part 25 or
+/// custom default (14 CFR 25.335(a) sets no minimum), Part 23 derives the 23.335(a) minimum.
+pub const REQUIRED_BY_REGULATION: &[(&str, &[Regulation], &str)] = &[(
+    "vc",
+    &[Regulation::Part25, Regulation::Custom],
+    "14 CFR 25.335(a) gives no minimum VC; only part23 derives the 23.335(a) minimum",
+)];
+
+impl Param {
+    /// When this parameter must be given.
+    pub fn requirement(&self) -> Requirement {
+        if self.default == Required {
+            return Requirement::Always;
+        }
+        match REQUIRED_BY_REGULATION.iter().find(|(n, _, _)| *n == self.name) {
+            Some((_, regs, why)) => Requirement::For(regs, why),
+            None => Requirement::Optional,
+        }
+    }
+    /// Whether an aircraft of `regulation` must give this parameter.
+    pub fn required_for(&self, regulation: Regulation) -> bool {
+        match self.requirement() {
+            Requirement::Always => true,
+            Requirement::For(regs, _) => regs.contains(&regulation),
+            Requirement::Optional => false,
+        }
+    }
+}
 
 fn set_number(field: &mut f64, v: &FieldValue) {
     if let Some(x) = v.number() {

@@ -18,6 +18,7 @@ mod bad_input_exports_cases;
 mod bad_input_generate;
 mod bad_input_model;
 mod export_fixtures;
+mod first_hour;
 mod import_airfoil;
 mod import_avl;
 mod import_degengeom;

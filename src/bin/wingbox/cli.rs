@@ -233,5 +233,9 @@ pub enum Command {
     Init {
         /// Where to write it (e.g. my-aircraft.xlsx).
         output: PathBuf,
+        /// Write the template filled with a small example aircraft (a four-seat Part 23
+        /// single) that validates and sizes as it is.
+        #[arg(long)]
+        example: bool,
     },
 }

@@ -84,7 +84,7 @@ pub fn run(cli: Cli) -> Result<i32> {
             force,
         }),
         Command::Validate { input } => validate::run(&input),
-        Command::Init { output } => init::run(&output),
+        Command::Init { output, example } => init::run(&output, example),
         Command::Quirks => quirks::run(),
         Command::Import(args) => import::run(&args),
         Command::Convert { input, output, force } => convert::run(&input, &output, force),
