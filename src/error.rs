@@ -19,6 +19,11 @@ pub struct Location {
     pub col: Option<usize>,
     /// 1-based line of a text file.
     pub line: Option<usize>,
+    /// The header of the cell's column as written (`h_front [m]`), when known.
+    pub header: Option<String>,
+    /// What the cell's row is, when the row names it (the `Aircraft` parameter `vc`): shown
+    /// instead of the header.
+    pub row_label: Option<String>,
 }
 
 impl Location {
@@ -32,7 +37,7 @@ impl Location {
     }
     /// A cell: 1-based row, 0-based column.
     pub fn cell(file: impl Into<String>, sheet: impl Into<String>, row: usize, col: usize) -> Self {
-        Location { file: file.into(), sheet: Some(sheet.into()), row: Some(row), col: Some(col), line: None }
+        Location { file: file.into(), sheet: Some(sheet.into()), row: Some(row), col: Some(col), ..Default::default() }
     }
     /// A line of a text file (1-based).
     pub fn line(file: impl Into<String>, line: usize) -> Self {
@@ -47,6 +52,20 @@ impl Location {
     pub fn with_col(mut self, col: usize) -> Self {
         self.col = Some(col);
         self
+    }
+    /// The same location naming its column's header (`h_front [m]`).
+    pub fn with_header(mut self, header: impl Into<String>) -> Self {
+        self.header = Some(header.into());
+        self
+    }
+    /// The same location naming what its row is (an `Aircraft` parameter's name).
+    pub fn with_row_label(mut self, label: impl Into<String>) -> Self {
+        self.row_label = Some(label.into());
+        self
+    }
+    /// Whether the file is a CSV file (whose rows are lines, and whose sheet is the file).
+    fn is_csv(&self) -> bool {
+        std::path::Path::new(&self.file).extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"))
     }
 }
 
@@ -64,11 +83,26 @@ pub fn column_letters(mut col: usize) -> String {
     String::from_utf8(s).unwrap_or_default()
 }
 
+/// A workbook cell as `Stations!D5 (h_front [m])` (a parameter's as `Aircraft!B13 (vc)`); a
+/// cell of a CSV file as `Stations.csv line 5, column h_front [m]` (`Aircraft.csv line 13
+/// (vc)`: its rows are the file's lines, its sheet the file); a text line as `file:5`.
 impl fmt::Display for Location {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.file)?;
         if let Some(line) = self.line {
             return write!(f, ":{line}");
+        }
+        if self.sheet.is_some() && self.is_csv() {
+            let column = |c: usize| self.header.clone().unwrap_or_else(|| format!("{}", c + 1));
+            return match (self.row, self.col) {
+                (Some(r), Some(_)) if self.row_label.is_some() => {
+                    write!(f, " line {r} ({})", self.row_label.as_deref().unwrap_or_default())
+                }
+                (Some(r), Some(c)) => write!(f, " line {r}, column {}", column(c)),
+                (Some(r), None) => write!(f, " line {r}"),
+                (None, Some(c)) => write!(f, " column {}", column(c)),
+                (None, None) => Ok(()),
+            };
         }
         if let Some(sheet) = &self.sheet {
             write!(f, ": {sheet}")?;
@@ -77,6 +111,9 @@ impl fmt::Display for Location {
                 (Some(r), None) => write!(f, " row {r}")?,
                 (None, Some(c)) => write!(f, " column {}", column_letters(c))?,
                 (None, None) => {}
+            }
+            if let (Some(h), Some(_)) = (self.row_label.as_ref().or(self.header.as_ref()), self.col) {
+                write!(f, " ({h})")?;
             }
         }
         Ok(())

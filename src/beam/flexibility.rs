@@ -9,14 +9,18 @@
 //! recurrence below equals the finite-element solution K u = f in exact arithmetic. From the
 //! tip, per element e (nodes e, e + 1, length h):
 //!
-//!     V_e = Σ_{j>e} f_w,j,   A_j = f_θ,j + A_j+1 + V_j h_j (moment at s_j of the loads at
-//!     nodes ≥ j),   M(s_e⁺) = A_e+1 + V_e h,   M(s_e+1⁻) = A_e+1,   T_e = Σ_{j>e} f_φ,j;
+//! ```text
+//! V_e = Σ_{j>e} f_w,j,   A_j = f_θ,j + A_j+1 + V_j h_j (moment at s_j of the loads at
+//! nodes ≥ j),   M(s_e⁺) = A_e+1 + V_e h,   M(s_e+1⁻) = A_e+1,   T_e = Σ_{j>e} f_φ,j;
+//! ```
 //!
 //! then from the clamped root (w = θ = φ = 0), with M linear in the element (M₀ at s_e, M₁ at
 //! s_e+1):
 //!
-//!     θ_e+1 = θ_e + h (M₀ + M₁)/(2 EI_e),   w_e+1 = w_e + h θ_e + h² (2M₀ + M₁)/(6 EI_e),
-//!     φ_e+1 = φ_e + h T_e/GJ_e.
+//! ```text
+//! θ_e+1 = θ_e + h (M₀ + M₁)/(2 EI_e),   w_e+1 = w_e + h θ_e + h² (2M₀ + M₁)/(6 EI_e),
+//! φ_e+1 = φ_e + h T_e/GJ_e.
+//! ```
 //!
 //! This is O(n) and as well conditioned as the loads: the assembled K of n elements has a
 //! condition number growing as n⁴ (a fourth-order operator), which with 10⁴ stations costs

@@ -752,6 +752,9 @@ mod tests {
     #[test]
     fn a_value_outside_its_catalogue_range_names_the_cell() {
         let e = build_aircraft(&sheets(&[("safety_factor", 0.9)]), "t", Path::new(".")).unwrap_err();
-        assert_eq!(e.to_string(), "t.xlsx: Aircraft!B9: parameter 'safety_factor' must be at least 1.0, found 0.9");
+        assert_eq!(
+            e.to_string(),
+            "t.xlsx: Aircraft!B9 (safety_factor): parameter 'safety_factor' must be at least 1.0, found 0.9"
+        );
     }
 }

@@ -143,6 +143,7 @@ pub fn origin_of(sheets: &SheetSet) -> validate::Origin {
     if let Ok(Some(t)) = sheets.table("Stations") {
         origin.stations_file = t.file.clone();
         origin.stations_columns = t.columns.iter().map(|c| (c.key.clone(), c.index)).collect();
+        origin.stations_headers = t.columns.iter().map(|c| (c.index, c.raw.clone())).collect();
     }
     if let Ok(Some(t)) = sheets.table("Aircraft") {
         origin.aircraft_file = t.file.clone();

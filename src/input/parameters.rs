@@ -92,7 +92,7 @@ impl Parameters {
                 continue;
             };
             let key = normalise_key(&raw_name).replace(' ', "_");
-            let location = table.location(row, vcol);
+            let location = table.location(row, vcol).with_row_label(&key);
             if let c @ Cell::FormulaWithoutValue(_) = &row.cells[vcol] {
                 return Err(InputError::new(
                     location,
@@ -280,11 +280,11 @@ mod tests {
     fn misspelt_and_wrong_units_are_errors() {
         let t = table(&[["mtwo", "1000", "kg"]]);
         let e = Parameters::from_table(&t, &aircraft_parameters()).unwrap_err();
-        assert_eq!(e.to_string(), "a.xlsx: Aircraft!A2: unknown parameter 'mtwo' (did you mean 'mtow'?)");
+        assert_eq!(e.to_string(), "a.xlsx: Aircraft!A2 (parameter): unknown parameter 'mtwo' (did you mean 'mtow'?)");
         let t = table(&[["span", "40", "kg"]]);
         let p = Parameters::from_table(&t, &aircraft_parameters()).unwrap();
         let e = p.number("span").unwrap_err();
-        assert!(e.to_string().starts_with("a.xlsx: Aircraft!B2: parameter 'span': unit 'kg' is a mass"), "{e}");
+        assert!(e.to_string().starts_with("a.xlsx: Aircraft!B2 (span): parameter 'span': unit 'kg' is a mass"), "{e}");
         let t = table(&[["span", "40", ""], ["span", "41", ""]]);
         assert!(Parameters::from_table(&t, &aircraft_parameters()).unwrap_err().to_string().contains("given twice"));
     }

@@ -189,7 +189,7 @@ impl Table {
             let (key, unit) = split_header(&raw);
             if let Some(prev) = columns.iter().find(|c| c.key == key) {
                 return Err(InputError::new(
-                    loc(header_row, col),
+                    loc(header_row, col).with_header(raw.trim()),
                     format!(
                         "duplicated column '{}' (already in column {})",
                         raw.trim(),
@@ -292,14 +292,16 @@ impl Table {
             .map(|(_, c)| c.raw.clone())
     }
 
-    /// Location of a cell given a row and a column position in `columns`.
+    /// Location of a cell given a row and a column position in `columns`, naming its header.
     pub fn location(&self, row: &TableRow, col: usize) -> Location {
         Location::cell(&self.file, &self.sheet, row.sheet_row, self.columns[col].index)
+            .with_header(&self.columns[col].raw)
     }
 
     /// Location of the header cell of column `col`.
     pub fn header_location(&self, col: usize) -> Location {
         Location::cell(&self.file, &self.sheet, self.header_row, self.columns[col].index)
+            .with_header(&self.columns[col].raw)
     }
 
     /// The SI factor of column `col` for quantity `dim`, or an error at the header cell.
@@ -430,7 +432,7 @@ mod tests {
         let e = tab.number(&tab.rows[1], c, Dimension::Length).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "a.xlsx: Stations!B4: expected a number in 'chord [mm]', found \"6,35\" (use a point as the decimal separator)"
+            "a.xlsx: Stations!B4 (chord [mm]): expected a number in 'chord [mm]', found \"6,35\" (use a point as the decimal separator)"
         );
     }
 
@@ -438,13 +440,13 @@ mod tests {
     fn duplicated_and_missing_headers_are_reported() {
         let grid = vec![vec![t("y [m]"), t("Y [mm]")]];
         let e = Table::from_grid("a.csv", "Stations", grid, 1, 0).unwrap_err();
-        assert!(e.to_string().contains("Stations!B1: duplicated column 'Y [mm]'"), "{e}");
+        assert!(e.to_string().contains("a.csv line 1, column Y [mm]: duplicated column 'Y [mm]'"), "{e}");
         let grid = vec![vec![t("y [m]"), t("chrd [m]")]];
         let tab = Table::from_grid("a.csv", "Stations", grid, 1, 0).unwrap();
         let e = tab.require("chord", "chord [m]").unwrap_err();
         assert_eq!(
             e.to_string(),
-            "a.csv: Stations row 1: missing column 'chord [m]' (did you mean 'chord [m]' instead of 'chrd [m]'?)"
+            "a.csv line 1: missing column 'chord [m]' (did you mean 'chord [m]' instead of 'chrd [m]'?)"
         );
     }
 
@@ -465,7 +467,7 @@ mod tests {
     fn values_without_header_are_refused() {
         let grid = vec![vec![t("y [m]"), Cell::Empty], vec![Cell::Number(1.0), Cell::Number(2.0)]];
         let e = Table::from_grid("a.csv", "Stations", grid, 1, 0).unwrap_err();
-        assert!(e.to_string().starts_with("a.csv: Stations!B2: value 2 has no column header"), "{e}");
+        assert!(e.to_string().starts_with("a.csv line 2, column 2: value 2 has no column header"), "{e}");
     }
 
     #[test]

@@ -53,19 +53,20 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
         "%" | "percent" => u(Dimensionless, 0.01),
         // length
         "m" | "metre" | "meter" | "metres" | "meters" => u(Length, 1.0),
-        "mm" => u(Length, 1e-3),
-        "cm" => u(Length, 1e-2),
-        "km" => u(Length, 1e3),
+        "mm" | "millimetre" | "millimeter" | "millimetres" | "millimeters" => u(Length, 1e-3),
+        "cm" | "centimetre" | "centimeter" | "centimetres" | "centimeters" => u(Length, 1e-2),
+        "km" | "kilometre" | "kilometer" | "kilometres" | "kilometers" => u(Length, 1e3),
         "in" | "inch" | "inches" | "\"" => u(Length, INCH_M),
         "ft" | "foot" | "feet" | "'" => u(Length, FOOT_M),
         // mass
-        "kg" => u(Mass, 1.0),
-        "g" => u(Mass, 1e-3),
-        "t" | "tonne" => u(Mass, 1e3),
-        "lb" | "lbm" | "lbs" => u(Mass, POUND_KG),
+        "kg" | "kgs" | "kilogram" | "kilograms" | "kilogramme" | "kilogrammes" => u(Mass, 1.0),
+        "g" | "gram" | "grams" | "gramme" | "grammes" => u(Mass, 1e-3),
+        "t" | "tonne" | "tonnes" => u(Mass, 1e3),
+        "lb" | "lbm" | "lbs" | "pound" | "pounds" => u(Mass, POUND_KG),
         "slug" | "slugs" => u(Mass, SLUG_KG),
         // force
-        "n" => u(Force, 1.0),
+        "n" | "newton" | "newtons" => u(Force, 1.0),
+        "kilonewton" | "kilonewtons" => u(Force, 1e3),
         "kn" => {
             // "kN" (kilonewton) and "kn" (knot) collide in lower case: decide on the original.
             if n == "kn" {
@@ -78,7 +79,7 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
         "lbf" => u(Force, POUND_FORCE_N),
         "kip" | "kips" => u(Force, 1e3 * POUND_FORCE_N),
         // pressure / stress
-        "pa" => u(Pressure, 1.0),
+        "pa" | "pascal" | "pascals" => u(Pressure, 1.0),
         "kpa" => u(Pressure, 1e3),
         "mpa" => u(Pressure, 1e6),
         "gpa" => u(Pressure, 1e9),
@@ -95,7 +96,7 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
         "ft/s" | "fps" => u(Velocity, FOOT_M),
         "mph" => u(Velocity, 1609.344 / 3600.0),
         // angle
-        "rad" => u(Angle, 1.0),
+        "rad" | "radian" | "radians" => u(Angle, 1.0),
         "deg" | "degree" | "degrees" | "°" => u(Angle, DEG_RAD),
         "1/rad" | "/rad" | "per rad" => u(PerAngle, 1.0),
         "1/deg" | "/deg" | "per deg" => u(PerAngle, 1.0 / DEG_RAD),
@@ -141,10 +142,10 @@ pub fn parse_unit(unit: &str) -> Option<Unit> {
         "lb/in3" => u(Density, POUND_KG / (INCH_M * INCH_M * INCH_M)),
         "lb/ft3" => u(Density, POUND_KG / (FOOT_M * FOOT_M * FOOT_M)),
         // time, frequency
-        "s" | "sec" => u(Time, 1.0),
+        "s" | "sec" | "second" | "seconds" => u(Time, 1.0),
         "min" => u(Time, 60.0),
         "h" | "hr" => u(Time, 3600.0),
-        "hz" => u(Frequency, 1.0),
+        "hz" | "hertz" => u(Frequency, 1.0),
         "m/s2" | "m/s/s" => u(Acceleration, 1.0),
         "ft/s2" | "ft/s/s" => u(Acceleration, FOOT_M),
         _ => None,
@@ -295,6 +296,28 @@ mod tests {
         assert!(close(si(3.0, "knots", Velocity), 3.0 * 1852.0 / 3600.0));
         assert!(close(si(50.0, "%", Dimensionless), 0.5));
         assert!(close(si(1.0, " mm ", Length), 0.001));
+        // spelled out, singular or plural, as 'meters' and 'knots' are
+        for (unit, dim, to_si) in [
+            ("kilograms", Mass, 1.0),
+            ("Kilogram", Mass, 1.0),
+            ("pounds", Mass, 0.45359237),
+            ("grams", Mass, 1e-3),
+            ("tonnes", Mass, 1e3),
+            ("metres", Length, 1.0),
+            ("feet", Length, 0.3048),
+            ("millimetres", Length, 1e-3),
+            ("millimeters", Length, 1e-3),
+            ("centimetres", Length, 1e-2),
+            ("kilometers", Length, 1e3),
+            ("newtons", Force, 1.0),
+            ("kilonewtons", Force, 1e3),
+            ("pascals", Pressure, 1.0),
+            ("radians", Angle, 1.0),
+            ("seconds", Time, 1.0),
+            ("hertz", Frequency, 1.0),
+        ] {
+            assert!(close(si(1.0, unit, dim), to_si), "{unit}");
+        }
     }
 
     #[test]

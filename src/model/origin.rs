@@ -21,6 +21,8 @@ pub struct Origin {
     pub parameters: BTreeMap<String, Location>,
     /// 0-based sheet column of each `Stations` column key (`chord`, `h_front`, …).
     pub stations_columns: BTreeMap<String, usize>,
+    /// The header of each `Stations` column as written (`h_front [m]`), by sheet column.
+    pub stations_headers: BTreeMap<usize, String>,
 }
 
 impl Origin {
@@ -57,7 +59,10 @@ impl Origin {
             _ => None,
         });
         match col {
-            Some(&c) if row > 0 => loc.with_col(c),
+            Some(&c) if row > 0 => match self.stations_headers.get(&c) {
+                Some(h) => loc.with_col(c).with_header(h),
+                None => loc.with_col(c),
+            },
             _ => loc,
         }
     }

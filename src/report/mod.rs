@@ -59,9 +59,20 @@ fn extras(r: &StandardRun, recalc_canary: bool) -> workbook::Extras<'_> {
 /// The terminal summary of a run: what was read, the root loads, per component the thickness
 /// range and smallest margin, the mass, the stiffness and frequencies, and the files written.
 pub fn summary_text(run: &SizingRun, input: &str, outputs: &[String]) -> String {
+    summary_text_with_sources(run, input, outputs, None)
+}
+
+/// [`summary_text`], naming beside a NEGATIVE as-designed margin where the input's Sources
+/// sheet says the as-designed thicknesses come from ([`design_thickness_source`]).
+pub fn summary_text_with_sources(
+    run: &SizingRun,
+    input: &str,
+    outputs: &[String],
+    design_source: Option<&str>,
+) -> String {
     match run {
         SizingRun::Standard(r) => {
-            let mut s = summary::standard_summary(&r.aircraft, &r.result, input, outputs);
+            let mut s = summary::standard_summary(&r.aircraft, &r.result, input, outputs, design_source);
             if let Some(st) = &r.structure {
                 s.push_str(&summary::structure_summary(&r.aircraft, st));
             }
@@ -72,4 +83,20 @@ pub fn summary_text(run: &SizingRun, input: &str, outputs: &[String]) -> String 
         }
         SizingRun::Thesis(r) => summary::thesis_summary(&r.aircraft, &r.sheet, &r.comparison, input, outputs),
     }
+}
+
+/// The source the input's `Sources` sheet gives for its as-designed thicknesses: the `source`
+/// of the first row whose `item` mentions "as-designed" (Baruna-1: the thesis's Table 3.4
+/// uniform gauges), if any.
+pub fn design_thickness_source(sheets: &crate::input::SheetSet) -> Option<String> {
+    let t = sheets.table("Sources").ok()??;
+    let (item, source) = (t.find("item")?, t.find("source")?);
+    t.rows.iter().find_map(|r| {
+        let i = t.text(r, item).ok()??;
+        if i.to_ascii_lowercase().contains("as-designed") {
+            t.text(r, source).ok()?
+        } else {
+            None
+        }
+    })
 }

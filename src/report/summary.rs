@@ -25,8 +25,47 @@ fn governing_runs(ac: &Aircraft, comp: &[ComponentResult], ids: &[&str]) -> Stri
     runs.iter().map(|(l, a, b)| format!("{l} y {a:.2}–{b:.2} m")).collect::<Vec<_>>().join("; ")
 }
 
-/// The summary text.
-pub fn standard_summary(ac: &Aircraft, r: &StandardResult, input: &str, outputs: &[String]) -> String {
+/// The smallest margin of each as-designed component (NEGATIVE flagged) and, when one is
+/// negative, what that means and where the input says those thicknesses come from.
+fn design_margins(s: &mut String, ac: &Aircraft, r: &StandardResult, ids: &[&str], design_source: Option<&str>) {
+    for (name, comp) in COMPONENT_NAMES.iter().zip(r.sizing.design.iter().map(|x| x.1)) {
+        let worst = comp
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| c.as_ref().and_then(|c| crate::sizing::component::min_margin(c)).map(|m| (m, i)))
+            .min_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+        if let Some(((m, crit, case), i)) = worst {
+            let flag = if m < 0.0 { "  NEGATIVE" } else { "" };
+            let _ = writeln!(
+                s,
+                "  as-designed {name}: smallest margin {m:.3} {} ({}, y {:.2} m){flag}",
+                crit.name(),
+                case.map_or("-", |c| ids[c]),
+                ac.stations[i].y_m
+            );
+        }
+    }
+    if r.sizing.design.iter().into_iter().any(|(_, comp)| {
+        comp.iter().flatten().any(|c| crate::sizing::component::min_margin(c).is_some_and(|m| m.0 < 0.0))
+    }) {
+        let _ = writeln!(
+            s,
+            "  NEGATIVE: the as-designed thicknesses of the input (Stations t_skin_upper … t_rib{}) are thinner than these \
+             loads need there; the sized thicknesses above are what they need (--check-design exits 2 on this)",
+            design_source.map(|d| format!("; Sources: {d}")).unwrap_or_default()
+        );
+    }
+}
+
+/// The summary text. `design_source`: where the input says its as-designed thicknesses come
+/// from (its Sources sheet), named beside a NEGATIVE as-designed margin.
+pub fn standard_summary(
+    ac: &Aircraft,
+    r: &StandardResult,
+    input: &str,
+    outputs: &[String],
+    design_source: Option<&str>,
+) -> String {
     let mut s = String::new();
     let ids: Vec<&str> = r.cases.iter().map(|c| c.id.as_str()).collect();
     let _ =
@@ -91,27 +130,19 @@ pub fn standard_summary(ac: &Aircraft, r: &StandardResult, input: &str, outputs:
         };
         let _ = writeln!(s, "{:<11} {:>8.3}–{:<8.3} {:>10.3} {:>10.3}   {ms}", name, lo, hi, t[0], t[tip]);
     }
+    if let Some(st) = ac.stations.get(ac.stations.len().saturating_sub(2)) {
+        let _ = writeln!(
+            s,
+            "(tip: station {} at y {:.2} m, the last that carries load; the tip station itself carries none)",
+            ac.stations.len().saturating_sub(1),
+            st.y_m
+        );
+    }
     let _ = writeln!(s, "\ngoverning along the span:");
     for (name, comp) in COMPONENT_NAMES.iter().zip(comps) {
         let _ = writeln!(s, "  {name}: {}", governing_runs(ac, comp, &ids));
     }
-    for (name, comp) in COMPONENT_NAMES.iter().zip(r.sizing.design.iter().map(|x| x.1)) {
-        let worst = comp
-            .iter()
-            .enumerate()
-            .filter_map(|(i, c)| c.as_ref().and_then(|c| crate::sizing::component::min_margin(c)).map(|m| (m, i)))
-            .min_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
-        if let Some(((m, crit, case), i)) = worst {
-            let flag = if m < 0.0 { "  NEGATIVE" } else { "" };
-            let _ = writeln!(
-                s,
-                "  as-designed {name}: smallest margin {m:.3} {} ({}, y {:.2} m){flag}",
-                crit.name(),
-                case.map_or("-", |c| ids[c]),
-                ac.stations[i].y_m
-            );
-        }
-    }
+    design_margins(&mut s, ac, r, &ids, design_source);
     let m = &r.sizing.mass;
     let _ = writeln!(
         s,

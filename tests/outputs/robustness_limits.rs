@@ -51,7 +51,7 @@ fn more_than_100_000_stations_in_a_csv_folder_are_refused() {
     std::fs::write(f.join("Stations.csv"), s).unwrap();
     let (code, text) = wingbox(&["validate", "many"], dir.path());
     assert_eq!(code, 1, "{text}");
-    assert!(text.contains("many/Stations.csv: Stations: 100001 stations: wingbox accepts at most 100000"), "{text}");
+    assert!(text.contains("many/Stations.csv: 100001 stations: wingbox accepts at most 100000"), "{text}");
 }
 
 #[test]
@@ -106,9 +106,9 @@ fn files_named_in_cells_must_be_regular_files() {
     // parent, here the working directory), and why; a folder is refused by the same check as a
     // device, before any read
     for (param, value, message) in [
-        ("aero_file", "/dev/zero", "Aircraft!B9: cannot read the aero file: /dev/zero: not a regular file"),
-        ("airfoil", "/dev/zero", "Aircraft!B9: cannot read the airfoil file '/dev/zero': not a regular file"),
-        ("aero_file", ".", "Aircraft!B9: cannot read the aero file: ./.: not a regular file"),
+        ("aero_file", "/dev/zero", "line 9 (aero_file): cannot read the aero file: /dev/zero: not a regular file"),
+        ("airfoil", "/dev/zero", "line 9 (airfoil): cannot read the airfoil file '/dev/zero': not a regular file"),
+        ("aero_file", ".", "line 9 (aero_file): cannot read the aero file: ./.: not a regular file"),
     ] {
         let f = dir.path().join(format!("{param}{}", value.len()));
         minimal_csv(&f);
@@ -124,7 +124,7 @@ fn files_named_in_cells_must_be_regular_files() {
         let (code, text) = wingbox(&["validate", f.file_name().unwrap().to_str().unwrap()], dir.path());
         assert_eq!(code, 1, "{param}={value}: {text}");
         let folder = f.file_name().unwrap().to_str().unwrap();
-        assert!(text.contains(&format!("error: {folder}/Aircraft.csv: {message}")), "{param}={value}: {text}");
+        assert!(text.contains(&format!("error: {folder}/Aircraft.csv {message}")), "{param}={value}: {text}");
         assert!(t.elapsed().as_secs() < 10);
     }
 }

@@ -81,7 +81,9 @@ fn every_single_field_parameter_matches_a_full_rebuild() {
             assert_eq!(ev.row_alone(i), reference, "{key}: variant {i}");
             assert_eq!(run_rows.0[i as usize], reference, "{key}: variant {i} in a run");
             if let Err(e) = &reference.result {
-                assert!(e.contains("Aircraft!"), "{key}: {e}");
+                // the cell of the parameter: Aircraft.csv line N (rib_pitch)
+                let param = key.split(['[', '=']).next().unwrap_or(key);
+                assert!(e.contains("Aircraft.csv line ") && e.contains(&format!("({param})")), "{key}: {e}");
             }
         }
     }

@@ -174,7 +174,9 @@ fn gust_method_is_read_from_the_aircraft_sheet() {
     let dir = baruna_with("gust_method,fast,,\n");
     let e = read_input(&folder(&dir)).unwrap_err().to_string();
     assert!(
-        e.contains("Aircraft!B") && e.contains("expected pratt, tuned-discrete or both in parameter 'gust_method'"),
+        e.contains("Aircraft.csv line ")
+            && e.contains("(gust_method)")
+            && e.contains("expected pratt, tuned-discrete or both in parameter 'gust_method'"),
         "{e}"
     );
 }

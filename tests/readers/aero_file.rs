@@ -142,5 +142,5 @@ fn airfoil_parameter_gives_the_spar_depths() {
     // a missing airfoil file names the cell
     let bad = aircraft_with(&dir.path().join("x"), &st, "span,14,m\nairfoil,nope.dat,\n");
     let e = wingbox::input::read_input(&bad).unwrap_err().to_string();
-    assert!(e.contains("Aircraft.csv: Aircraft!B") && e.contains("cannot read the airfoil file"), "{e}");
+    assert!(e.contains("Aircraft.csv line 11 (airfoil)") && e.contains("cannot read the airfoil file"), "{e}");
 }

@@ -61,7 +61,7 @@ fn xflr5_file_shorter_than_the_wing_is_refused_with_both_extents() {
     let file = "xflr5_v661_DA62_MainWing_a=0.00_v=87.97ms.txt";
     let ac = aircraft(dir.path(), file, &stations(10.0, 0.95, 0.0, &[]), "", 10.0);
     let e = read_input(&ac).unwrap_err().to_string();
-    assert!(e.contains("Aircraft: row 11") || e.contains("Aircraft!B11"), "{e}");
+    assert!(e.contains("Aircraft.csv line 11 (aero_file)"), "{e}");
     assert!(e.contains("the aero file does not fit the Stations planform: its span does not fit the wing"), "{e}");
     assert!(e.contains("the file's tip lies at y = 6.3450 … 6.4838 m"), "{e}");
     assert!(e.contains("the Stations planform ends at y = 10.0000 m"), "{e}");

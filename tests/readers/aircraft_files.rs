@@ -38,6 +38,6 @@ fn the_template_reads_and_asks_for_the_required_values() {
     let e = read_input(Path::new("templates/wingbox-template.xlsx")).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "templates/wingbox-template.xlsx: Aircraft!B4: missing required parameter 'mtow' (maximum take-off mass (required))"
+        "templates/wingbox-template.xlsx: Aircraft!B4 (mtow): missing required parameter 'mtow' (maximum take-off mass (required))"
     );
 }

@@ -141,9 +141,8 @@ fn every_field_the_template_marks_is_needed_and_named_when_missing() {
 /// `size` then failed.
 type Rows = &'static [(&'static str, &'static str, &'static str)];
 const SIZE_ONLY_FAILURES: &[(&str, Rows, f64, &str)] = &[
-    ("vd not above vc", &[("vd", "90", "m/s")], 0.5, "Aircraft!B"),
+    ("vd not above vc", &[("vd", "90", "m/s")], 0.5, "Aircraft.csv line 9 (vd): vd = 90 m/s must be above vc"),
     ("md not above mc", &[("mc", "0.5", "-"), ("md", "0.45", "-")], 0.5, "md = 0.45 must be above mc = 0.5"),
-    ("negative lift shape", &[], -0.5, "Stations: the section lift cl·c integrates to -"),
     ("n_pos not above 1", &[("regulation", "custom", ""), ("n_pos", "0.9", "-")], 0.5, "n_pos = 0.9 must be above 1"),
 ];
 
@@ -205,4 +204,25 @@ fn the_example_validates_and_sizes_as_it_is() {
     let b = read_input(Path::new("aircraft/four-seater")).unwrap().aircraft;
     a.warnings.clone_from(&b.warnings);
     assert_eq!(a, b);
+}
+
+#[test]
+fn the_bundled_aircraft_says_why_its_as_designed_margins_are_negative() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = std::fs::canonicalize("aircraft/baruna.xlsx").unwrap();
+    let input = input.to_str().unwrap();
+    let (code, text) = run_in(&["size", input, "-o", "b.xlsx"], dir.path());
+    assert_eq!(code, 0, "{text}");
+    // five NEGATIVE as-designed margins (the thesis's uniform gauges), and the line naming
+    // where the input says those thicknesses come from (its Sources sheet, Table 3.4)
+    assert_eq!(text.matches("  NEGATIVE\n").count(), 5, "{text}");
+    assert!(
+        text.contains("NEGATIVE: the as-designed thicknesses of the input (Stations t_skin_upper … t_rib; Sources: Table 3.4 uniform sizing: skin 0.8 mm, spar web 1 mm, rib 1 mm)"),
+        "{text}"
+    );
+    // the tip column says which station it shows: the 42nd of 43, y = 19.75 m
+    assert!(text.contains("(tip: station 42 at y 19.75 m, the last that carries load"), "{text}");
+    // -q prints the files written, and only them
+    let (code, text) = run_in(&["size", input, "-o", "q.xlsx", "-q"], dir.path());
+    assert_eq!((code, text.trim()), (0, "wrote: q.xlsx"));
 }

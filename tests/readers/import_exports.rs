@@ -136,11 +136,23 @@ fn structured_bom_counts_leaves_times_their_parents() {
 #[test]
 fn bom_errors_name_the_cell_and_the_columns() {
     let cases = [
-        (BOM_CSV.replace("412.5 kg", "412.5"), "bom.csv: bom!G2: the mass 412.5 of part 'Front spar' has no unit"),
-        (BOM_CSV.replace("412.5 kg", "No value"), "bom.csv: bom!G2: expected a mass such as '0.125 kg' in 'Mass' for part 'Front spar'"),
-        (BOM_CSV.replace("412.5 kg", "412.5 kN"), "bom.csv: bom!G2: mass of part 'Front spar'"),
-        (BOM_CSV.replace(",Mass,", ",Gewicht,"), "bom.csv: bom row 1: expected a mass column (a header named mass or weight), found the headers Item, Quantity"),
-        (BOM_CSV.replace("1,2,P-001", "1,-2,P-001"), "bom.csv: bom!B2: expected a quantity ≥ 0, found -2"),
+        (
+            BOM_CSV.replace("412.5 kg", "412.5"),
+            "bom.csv line 2, column Mass: the mass 412.5 of part 'Front spar' has no unit",
+        ),
+        (
+            BOM_CSV.replace("412.5 kg", "No value"),
+            "bom.csv line 2, column Mass: expected a mass such as '0.125 kg' in 'Mass' for part 'Front spar'",
+        ),
+        (BOM_CSV.replace("412.5 kg", "412.5 kN"), "bom.csv line 2, column Mass: mass of part 'Front spar'"),
+        (
+            BOM_CSV.replace(",Mass,", ",Gewicht,"),
+            "bom.csv line 1: expected a mass column (a header named mass or weight), found the headers Item, Quantity",
+        ),
+        (
+            BOM_CSV.replace("1,2,P-001", "1,-2,P-001"),
+            "bom.csv line 2, column Quantity: expected a quantity ≥ 0, found -2",
+        ),
     ];
     for (text, want) in cases {
         let e = read_bom(&bom_table(&text), &BomColumns::default(), 1.0).unwrap_err().to_string();

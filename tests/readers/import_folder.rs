@@ -102,7 +102,7 @@ fn a_folder_import_makes_one_reviewable_workbook() {
     assert!(stations[1..].iter().all(|r| r[6] == Cell::Number(84.25)));
     let (code, out) = run(&["validate", book.to_str().unwrap()]);
     assert_eq!(code, 1);
-    assert!(out.contains("Aircraft!B4: missing required parameter 'mtow'"), "{out}");
+    assert!(out.contains("Aircraft!B4 (mtow): missing required parameter 'mtow'"), "{out}");
 }
 
 #[test]

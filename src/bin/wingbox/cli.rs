@@ -97,7 +97,7 @@ pub enum Command {
         /// Exit with status 2 when an as-designed thickness has a negative margin.
         #[arg(long)]
         check_design: bool,
-        /// Do not print the summary.
+        /// Print only the files written, not the summary.
         #[arg(short, long)]
         quiet: bool,
         /// Write the condensed beam of each mass case (CSV and NASTRAN bulk data) to this folder.

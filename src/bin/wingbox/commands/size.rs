@@ -230,7 +230,12 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
     let run = analysis::size_within(&bundle.aircraft, &analysis_opts, limit.as_ref())?;
     let (staging, written) = stage_outputs(&opts, outputs, &run)?;
     if !opts.quiet {
-        print!("{}", report::summary_text(&run, &opts.input.display().to_string(), &written));
+        let design_source = report::design_thickness_source(&bundle.sheets);
+        let input = opts.input.display().to_string();
+        print!("{}", report::summary_text_with_sources(&run, &input, &written, design_source.as_deref()));
+    } else if !written.is_empty() {
+        // quiet: no summary, but where the results went
+        println!("wrote: {}", written.join(", "));
     }
     super::commit_after_printing(staging)?;
     let negative_design = matches!(&run, SizingRun::Standard(r) if r.negative_design_margin());
