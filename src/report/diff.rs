@@ -212,7 +212,15 @@ fn diff_sheets(
     };
     if let Some(w) = &opts.sheet {
         if !sa.contains(w) && !sb.contains(w) {
-            report.only_in_a.push(format!("{w} (in neither file)"));
+            return Err(DiffError::Sheet {
+                path: format!("{name_a} and {name_b}"),
+                sheet: w.clone(),
+                message: format!(
+                    "in neither file (sheets of {name_a}: {}; of {name_b}: {})",
+                    crate::error::cut_list(&sa),
+                    crate::error::cut_list(&sb)
+                ),
+            });
         }
     }
     for sheet in sa.iter().filter(|s| wanted(s) && sb.contains(s)) {
@@ -388,5 +396,13 @@ mod tests {
         let r = diff_bytes(&a, &book(1.5, "=A1*3", false), &loose).unwrap();
         assert!(r.is_equal(), "{}", r.render(None));
         assert!(diff_bytes(b"not a workbook", &a, &DiffOptions::default()).is_err());
+    }
+
+    #[test]
+    fn a_sheet_in_neither_file_is_an_error_naming_the_sheets() {
+        let a = book(1.0, "=A1*2", false);
+        let opts = DiffOptions { sheet: Some("Nope".into()), ..DiffOptions::default() };
+        let e = diff_bytes(&a, &book(1.0, "=A1*2", true), &opts).unwrap_err();
+        assert_eq!(e.to_string(), "A and B: sheet Nope: in neither file (sheets of A: S; of B: S, Extra)");
     }
 }

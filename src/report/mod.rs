@@ -33,8 +33,22 @@ pub fn workbook_bytes(
     input: &str,
     recalc_canary: bool,
 ) -> Result<Vec<u8>, rust_xlsxwriter::XlsxError> {
+    workbook_bytes_with_sources(run, input, recalc_canary, None)
+}
+
+/// [`workbook_bytes`], its Summary sheet naming where the input's Sources sheet says the
+/// as-designed thicknesses come from, as the console does ([`design_thickness_source`]).
+pub fn workbook_bytes_with_sources(
+    run: &SizingRun,
+    input: &str,
+    recalc_canary: bool,
+    design_source: Option<&str>,
+) -> Result<Vec<u8>, rust_xlsxwriter::XlsxError> {
     match run {
-        SizingRun::Standard(r) => workbook::standard_workbook(&r.aircraft, &r.result, input, &extras(r, recalc_canary)),
+        SizingRun::Standard(r) => {
+            let extras = workbook::Extras { design_source, ..extras(r, recalc_canary) };
+            workbook::standard_workbook(&r.aircraft, &r.result, input, &extras)
+        }
         SizingRun::Thesis(r) => {
             let legacy = r.aircraft.legacy.as_deref().ok_or(rust_xlsxwriter::XlsxError::ParameterError(
                 "a thesis run holds the thesis sheet's inputs".into(),
@@ -53,6 +67,7 @@ fn extras(r: &StandardRun, recalc_canary: bool) -> workbook::Extras<'_> {
         structure: r.structure.as_ref(),
         iteration: r.iteration.as_ref().map(|it| (it.history.as_slice(), it.converged)),
         recalc_canary,
+        design_source: None,
     }
 }
 

@@ -353,6 +353,15 @@ pub fn col_letter(col: usize) -> String {
     crate::error::column_letters(col)
 }
 
+/// The page header of every sheet of `wb`: the sheet name on the left, the aircraft name in
+/// the centre, the file name on the right (the footer stays "page P of N").
+pub fn aircraft_in_page_headers(wb: &mut rust_xlsxwriter::Workbook, aircraft: &str) {
+    let name = aircraft.replace('&', "&&");
+    for ws in wb.worksheets_mut() {
+        ws.set_header(format!("&L&A&C{name}&R&F"));
+    }
+}
+
 /// Print setup of a results sheet: A4 landscape (or portrait), the header rows repeated on every page, the
 /// sheet name in the page header and "page P of N" in the footer, scaled to `pages_wide`
 /// pages across (0 = no width scaling) and as many pages down as needed.

@@ -8,7 +8,7 @@ use crate::analysis::iterate::IterationStep;
 use crate::analysis::structure::StructureResult;
 use crate::model::Aircraft;
 use crate::report::charts::{scatter, Limits, Series, Style, PALETTE};
-use crate::report::sheet::{write_cells, write_table, Column, Formats, NumberFormat as F, Value};
+use crate::report::sheet::{print_setup, write_cells, write_table, Column, Formats, NumberFormat as F, Value};
 
 /// Write the Stiffness sheet: the stiffness and static-deflection table, the frequencies and
 /// static-case summary beside it, and the charts below those.
@@ -198,6 +198,7 @@ fn stiffness_charts(
         col0,
         &scatter("Twist at limit load", "y [m]", "twist [deg]", &twist, Limits::default()),
     )?;
+    print_setup(ws, None, 1, true)?;
     Ok(())
 }
 
@@ -290,5 +291,6 @@ pub fn iteration_sheet(
         .collect();
     write_cells(ws, fm, 2, 0, &cols, &cells)?;
     ws.set_freeze_panes(3, 1)?;
+    print_setup(ws, Some((2, 2)), 1, true)?;
     Ok(())
 }

@@ -107,6 +107,7 @@ pub fn thesis_workbook(
     for (n, target) in names {
         wb.define_name(n, &target)?;
     }
+    crate::report::sheet::aircraft_in_page_headers(&mut wb, name);
     wb.save_to_buffer()
 }
 

@@ -11,7 +11,7 @@
 //! as-designed vs thesis, and margins along the span. The bytes are identical for identical
 //! inputs (fixed document time, fixed write order).
 
-use rust_xlsxwriter::{DocProperties, ExcelDateTime, Workbook, Worksheet, XlsxError};
+use rust_xlsxwriter::{DocProperties, ExcelDateTime, Format, Workbook, Worksheet, XlsxError};
 
 use crate::analysis::baruna_thesis::{ComparisonRow, LegacyInputs, ThesisSheet};
 use crate::analysis::standard::StandardResult;
@@ -59,6 +59,9 @@ pub struct Extras<'a> {
     /// cached as 999), so an independent recalculation can prove it really recalculated.
     /// Only for copies made for that check; `wingbox size` never sets it.
     pub recalc_canary: bool,
+    /// Where the input's Sources sheet says the as-designed thicknesses come from (shown on
+    /// the Summary sheet beside a NEGATIVE as-designed margin, as on the console).
+    pub design_source: Option<&'a str>,
 }
 
 /// The defined names of a standard workbook: (name, what it holds). Each refers to one cell
@@ -192,7 +195,8 @@ pub fn standard_workbook(
         None => None,
     };
     let mut summary = new_sheet("Summary")?;
-    summary_sheet(&mut summary, &fm, ac, r, input, &lay)?;
+    let next_row = summary_sheet(&mut summary, &fm, ac, r, input, &lay)?;
+    console_block(&mut summary, next_row + 1, ac, r, input, extras)?;
 
     wb.push_worksheet(summary);
     wb.push_worksheet(inputs);
@@ -222,6 +226,7 @@ pub fn standard_workbook(
     for (name, target) in names {
         wb.define_name(name, &target)?;
     }
+    crate::report::sheet::aircraft_in_page_headers(&mut wb, &ac.name);
     wb.save_to_buffer()
 }
 
@@ -253,7 +258,7 @@ fn summary_sheet(
     r: &StandardResult,
     input: &str,
     lay: &SizingLayouts,
-) -> Result<(), XlsxError> {
+) -> Result<u32, XlsxError> {
     ws.write_string_with_format(0, 0, format!("{} — wing-box sizing, method standard", ac.name), &fm.title)?;
     ws.write_string_with_format(1, 0, LEGEND, &fm.remark)?;
     let mass = &lay.mass_totals;
@@ -305,18 +310,50 @@ fn summary_sheet(
     row += 1;
     ws.write_string_with_format(row, 0, "Sized components (live: MIN/MAX over Sizing and Margins)", &fm.caption)?;
     row = sizing_sheet::summary_components(ws, fm, row + 1, ac, r, lay)?;
-    let warnings: Vec<&String> = ac.warnings.iter().chain(&r.warnings).collect();
-    if !warnings.is_empty() {
-        row += 1;
-        ws.write_string_with_format(row, 0, "warnings", &fm.caption)?;
-        for (i, w) in warnings.iter().enumerate() {
-            ws.write_string(row + 1 + i as u32, 0, w.as_str())?;
-        }
-    }
     ws.set_column_width(0, 34)?;
     ws.set_column_width(1, 24)?;
     ws.set_column_width(2, 22)?;
     print_setup(ws, None, 1, true)?;
+    Ok(row)
+}
+
+/// The rows the Summary sheet holds below its tables: what `wingbox size` prints (mass and
+/// load cases, root V/M/T with their cases, per component the thickness range and smallest
+/// margin with criterion, case and station, the as-designed margins with NEGATIVE in red, the
+/// mass breakdown, the warnings, stiffness, deflection, twist and frequencies) and the design
+/// speeds of each V-n diagram, one line a row from `row0` below the tables; the sheet prints on
+/// one page.
+fn console_block(
+    ws: &mut Worksheet,
+    row0: u32,
+    ac: &Aircraft,
+    r: &StandardResult,
+    input: &str,
+    extras: &Extras,
+) -> Result<(), XlsxError> {
+    let mut text = crate::report::summary::standard_summary(ac, r, input, &[], extras.design_source);
+    if let Some(st) = extras.structure {
+        text.push_str(&crate::report::summary::structure_summary(ac, st));
+    }
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    if let Some(diagrams) = extras.vn {
+        lines.push(String::new());
+        lines.push("design speeds, EAS:".into());
+        for d in diagrams {
+            lines.push(format!(
+                "  {} at {} m: VS1 {:.1} m/s, VA {:.1} m/s, VC {:.1} m/s, VD {:.1} m/s; n {:.2} / {:.2}",
+                d.mass_case, d.altitude_m, d.vs1_eas_mps, d.va_eas_mps, d.vc_eas_mps, d.vd_eas_mps, d.n_pos, d.n_neg
+            ));
+        }
+    }
+    let mono = Format::new().set_font_name("Consolas").set_font_size(8);
+    let negative = mono.clone().set_bold().set_font_color("#C00000");
+    ws.write_string_with_format(row0, 0, "What wingbox size prints for this run", &Format::new().set_bold())?;
+    for (i, line) in lines.iter().enumerate() {
+        let format = if line.contains("NEGATIVE") { &negative } else { &mono };
+        ws.write_string_with_format(row0 + 1 + i as u32, 0, line, format)?;
+    }
+    ws.set_print_fit_to_pages(1, 1);
     Ok(())
 }
 

@@ -204,6 +204,9 @@ pub struct XlsxSink {
     shard: Option<Shard>,
     next_row: u32,
     lightest: Option<(u32, Row, f64)>,
+    /// (variant, wing box both wings \[kg\], every margin ≥ 0) of each sized row, for the
+    /// per-category chart.
+    points: Vec<(u64, f64, bool)>,
     formats: XlsxFormats,
 }
 
@@ -256,7 +259,15 @@ impl XlsxSink {
             sheet.set_column_width(c, (h.len() as f64 + 2.0).max(10.0)).map_err(io)?;
         }
         sheet.set_freeze_panes(1, 0).map_err(io)?;
-        Ok(XlsxSink { sheet, definition: definition.to_string(), shard, next_row: 1, lightest: None, formats })
+        Ok(XlsxSink {
+            sheet,
+            definition: definition.to_string(),
+            shard,
+            next_row: 1,
+            lightest: None,
+            points: Vec::new(),
+            formats,
+        })
     }
 
     fn write_row(&mut self, eval: &Evaluator, r: u32, row: &Row, bold: bool) -> Result<(), XlsxError> {
@@ -372,6 +383,9 @@ impl XlsxSink {
         }
         let mut chart_sheet = Worksheet::new();
         chart_sheet.set_name("Chart").map_err(io)?;
+        if let Some(by_category) = category_chart(&mut chart_sheet, spec, &self.points).map_err(io)? {
+            chart = by_category;
+        }
         chart_sheet.insert_chart(1, 1, &chart).map_err(io)?;
         let mut def = Worksheet::new();
         def.set_name("Definition").map_err(io)?;
@@ -403,11 +417,94 @@ impl XlsxSink {
         }
         def.set_column_width(0, 24).map_err(io)?;
         def.set_column_width(1, 100).map_err(io)?;
+        use crate::report::sheet::print_setup;
+        print_setup(&mut self.sheet, Some((0, 0)), 1, true).map_err(io)?;
+        print_setup(&mut chart_sheet, None, 1, true).map_err(io)?;
+        chart_sheet.set_print_fit_to_pages(1, 1);
+        print_setup(&mut def, None, 1, false).map_err(io)?;
         wb.push_worksheet(self.sheet);
         wb.push_worksheet(chart_sheet);
         wb.push_worksheet(def);
         wb.save_to_buffer().map_err(io)
     }
+}
+
+/// First column of the chart data a per-category chart writes on the Chart sheet (right of
+/// the chart).
+const CHART_DATA_COL: u16 = 18;
+
+/// With a categorical varied parameter (a material): the chart of wing-box mass against the
+/// first numeric varied parameter (else the variant) with one series per value of the first
+/// categorical one, and per series its lightest variant with every margin ≥ 0 marked; the
+/// series' points are written as a table on `ws` (x, mass per value), since a series needs
+/// contiguous cells. None without a categorical parameter or sized rows.
+fn category_chart(
+    ws: &mut Worksheet,
+    spec: &SweepSpec,
+    points: &[(u64, f64, bool)],
+) -> Result<Option<Chart>, XlsxError> {
+    use crate::sweep::spec::KeyKind;
+    let Some(ci) = spec.varies.iter().position(|v| !matches!(v.kind, KeyKind::Number(_))) else { return Ok(None) };
+    if points.is_empty() {
+        return Ok(None);
+    }
+    let xi = spec.varies.iter().position(|v| matches!(v.kind, KeyKind::Number(_)));
+    let x_name = xi.map_or("variant".to_string(), |i| spec.varies[i].header());
+    let cat = &spec.varies[ci];
+    let mut chart = Chart::new(ChartType::Scatter);
+    chart.title().set_name(&format!("Wing-box mass against {x_name}, per {}", cat.key));
+    chart.x_axis().set_name(&x_name);
+    chart.y_axis().set_name("wing box, both wings [kg]");
+    chart.set_width(900).set_height(560);
+    let bold = Format::new().set_bold();
+    ws.write_string_with_format(0, CHART_DATA_COL, "chart data: per value of the categorical parameter", &bold)?;
+    for k in 0..cat.len() {
+        let name = match cat.value(k) {
+            VaryValue::Name(n) => n.to_string(),
+            VaryValue::Number(x) => format!("{x}"),
+        };
+        let rows: Vec<(f64, f64, bool)> = points
+            .iter()
+            .filter_map(|&(variant, kg, ok)| {
+                let d = spec.digits(variant);
+                (d[ci] == k).then(|| {
+                    let x = match xi.map(|i| spec.varies[i].value(d[i])) {
+                        Some(VaryValue::Number(x)) => x,
+                        _ => variant as f64,
+                    };
+                    (x, kg, ok)
+                })
+            })
+            .collect();
+        if rows.is_empty() {
+            continue;
+        }
+        let (cx, cm) = (CHART_DATA_COL + 3 * k as u16, CHART_DATA_COL + 3 * k as u16 + 1);
+        ws.write_string_with_format(1, cx, &x_name, &bold)?;
+        ws.write_string_with_format(1, cm, format!("{name}: wing box [kg]"), &bold)?;
+        for (i, (x, kg, _)) in rows.iter().enumerate() {
+            ws.write_number(2 + i as u32, cx, *x)?;
+            ws.write_number(2 + i as u32, cm, *kg)?;
+        }
+        let last = 1 + rows.len() as u32;
+        chart
+            .add_series()
+            .set_name(&name)
+            .set_categories(("Chart", 2, cx, last, cx))
+            .set_values(("Chart", 2, cm, last, cm))
+            .set_marker(ChartMarker::new().set_type(ChartMarkerType::Circle).set_size(5));
+        let lightest = rows.iter().enumerate().filter(|(_, r)| r.2).min_by(|a, b| a.1 .1.total_cmp(&b.1 .1));
+        if let Some((i, _)) = lightest {
+            let r = 2 + i as u32;
+            chart
+                .add_series()
+                .set_name(&format!("{name}: lightest with every MS ≥ 0"))
+                .set_categories(("Chart", r, cx, r, cx))
+                .set_values(("Chart", r, cm, r, cm))
+                .set_marker(ChartMarker::new().set_type(ChartMarkerType::Diamond).set_size(11));
+        }
+    }
+    Ok(Some(chart))
 }
 
 impl RowSink for XlsxSink {
@@ -420,6 +517,7 @@ impl RowSink for XlsxSink {
         let r = self.next_row;
         self.write_row(eval, r, row, false).map_err(io)?;
         if let Ok(o) = &row.result {
+            self.points.push((row.variant, o.wing_kg, o.feasible()));
             if o.feasible() && self.lightest.as_ref().is_none_or(|(_, _, w)| o.wing_kg < *w) {
                 self.lightest = Some((r, row.clone(), o.wing_kg));
             }

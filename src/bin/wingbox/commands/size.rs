@@ -143,15 +143,20 @@ fn case_limit(outputs: &SizeOutputs, stations: usize) -> Option<CaseLimit> {
 
 /// Write every planned output to its temporary file (renamed together by
 /// [`super::commit_after_printing`]); returns them and their paths.
-fn stage_outputs(opts: &SizeOptions, outputs: SizeOutputs, run: &SizingRun) -> Result<(Staging, Vec<String>)> {
+fn stage_outputs(
+    opts: &SizeOptions,
+    outputs: SizeOutputs,
+    run: &SizingRun,
+    design_source: Option<&str>,
+) -> Result<(Staging, Vec<String>)> {
     let input_name = opts.input.display().to_string();
     let paths: Vec<String> = outputs.plan.paths().iter().map(|p| p.display().to_string()).collect();
     let mut staging = outputs.plan.begin();
     let output_error =
         |s: &Staging, id: OutputId, message: String| Error::Output { path: s.path(id).display().to_string(), message };
     if let Some(id) = outputs.workbook {
-        let book =
-            report::workbook_bytes(run, &input_name, false).map_err(|e| output_error(&staging, id, e.to_string()))?;
+        let book = report::workbook_bytes_with_sources(run, &input_name, false, design_source)
+            .map_err(|e| output_error(&staging, id, e.to_string()))?;
         staging.write(id, &book)?;
     }
     if let Some(id) = outputs.json {
@@ -228,9 +233,9 @@ pub fn run(opts: SizeOptions) -> Result<i32> {
     check_workbook_columns(&outputs, &bundle.aircraft, method)?;
     let limit = case_limit(&outputs, bundle.aircraft.stations.len());
     let run = analysis::size_within(&bundle.aircraft, &analysis_opts, limit.as_ref())?;
-    let (staging, written) = stage_outputs(&opts, outputs, &run)?;
+    let design_source = report::design_thickness_source(&bundle.sheets);
+    let (staging, written) = stage_outputs(&opts, outputs, &run, design_source.as_deref())?;
     if !opts.quiet {
-        let design_source = report::design_thickness_source(&bundle.sheets);
         let input = opts.input.display().to_string();
         print!("{}", report::summary_text_with_sources(&run, &input, &written, design_source.as_deref()));
     } else if !written.is_empty() {
