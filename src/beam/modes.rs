@@ -160,7 +160,7 @@ pub fn modal_analysis(model: &BeamModel, mass: MassFormulation) -> Result<ModalS
 /// of [`modal_analysis`] to rounding.
 ///
 /// Errors: as [`modal_analysis`], and [`BeamError::NotConverged`] or
-/// [`BeamError::MissedModes`] when the iteration fails.
+/// [`BeamError::Numerical`] when the iteration fails.
 ///
 /// ```
 /// use wingbox::beam::{lowest_modes, MassFormulation, UniformBeam};
