@@ -82,9 +82,13 @@ fn progress_bar(len: u64, quiet: bool) -> ProgressBar {
     }
     let pb = ProgressBar::new(len);
     if let Ok(style) =
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} variants, {per_sec}, ETA {eta}")
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} variants, {rate}, ETA {eta}")
     {
-        pb.set_style(style.progress_chars("=> "));
+        // whole variants per second (indicatif's {per_sec} prints fractions of a variant)
+        let rate = |state: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+            let _ = write!(w, "{:.0} variants/s", state.per_sec());
+        };
+        pb.set_style(style.with_key("rate", rate).progress_chars("=> "));
     }
     pb
 }
@@ -192,9 +196,10 @@ pub fn run(opts: SweepOptions) -> Result<i32> {
             ),
             None => println!("lightest with every margin ≥ 0: none"),
         }
+        // the rate counts both phases: checking the values is part of what a sweep costs
         println!(
-            "time: {prepare_s:.3} s to check the values, {run_s:.3} s to size = {:.0} variants/s on {threads} thread(s)",
-            summary.rows as f64 / run_s.max(1e-9)
+            "time: {prepare_s:.3} s to check the values + {run_s:.3} s to size = {:.0} variants/s on {threads} thread(s)",
+            summary.rows as f64 / (prepare_s + run_s).max(1e-9)
         );
         println!("wrote: {}", out.display());
     }
