@@ -16,7 +16,7 @@
 //!     assert!(mass.wing_kg > 1000.0);
 //! }
 //! let json = wingbox::report::json::document_text(&run).expect("JSON");
-//! assert!(json.contains("\"schema_version\": 1"));
+//! assert!(json.contains("\"schema_version\": 2"));
 //! # Ok(())
 //! # }
 //! ```

@@ -17,7 +17,7 @@ use crate::sizing::stiffness::SectionStiffness;
 use crate::sizing::{Check, ComponentResult, Components, Criterion};
 
 /// Version of the document's layout (docs/json.md).
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// A number written as JSON: `null` when not finite (JSON has no NaN or infinity).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -627,11 +627,12 @@ impl StiffnessDoc {
                 GJ: col(d, |k| k.gj_nm2),
                 EA: col(d, |k| k.ea_n),
             }),
+            // keyed by case id (`1g-MTOW`, `PHAA-MTOW-0m`), the label is a field of static_cases
             deflection: Keyed(
-                s.statics.iter().map(|c| (c.label.clone(), nums(c.solution.w_m.iter().copied()))).collect(),
+                s.statics.iter().map(|c| (c.case.clone(), nums(c.solution.w_m.iter().copied()))).collect(),
             ),
             twist: Keyed(
-                s.statics.iter().map(|c| (c.label.clone(), nums(c.solution.twist_rad.iter().copied()))).collect(),
+                s.statics.iter().map(|c| (c.case.clone(), nums(c.solution.twist_rad.iter().copied()))).collect(),
             ),
             static_cases: s
                 .statics

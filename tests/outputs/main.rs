@@ -15,6 +15,7 @@ mod common;
 mod beam_export;
 mod envelope_vn_svg;
 mod golden;
+mod json_keys;
 mod printing;
 mod reliability_outputs;
 mod robustness_fuzz_regressions;

@@ -106,7 +106,7 @@ fn existing_files_need_force_unless_wingbox_wrote_them() {
     let (code, text) =
         wingbox(&["size", "baruna.xlsx", "-o", "a.xlsx", "--json", "notes.json", "--quiet", "--force"], p);
     assert_eq!(code, 0, "{text}");
-    assert!(std::fs::read_to_string(p.join("notes.json")).unwrap().starts_with("{\n  \"schema_version\": 1"));
+    assert!(std::fs::read_to_string(p.join("notes.json")).unwrap().starts_with("{\n  \"schema_version\": 2"));
     for args in [
         vec!["size", "baruna.xlsx", "-o", "a.xlsx", "--json", "notes.json", "--quiet"],
         vec!["vn", "baruna.xlsx", "-o", "v.svg"],
