@@ -439,8 +439,9 @@ struct SheetLists {
     gauges: StandardGauges,
 }
 
-/// Read the optional sheets (`Fuel`, `PointMasses`, `MassCases`, `LoadCases`, `Gauges`); the
-/// mass cases default to MTOW with full tanks and, with an MZFW, MZFW with empty tanks.
+/// Read the optional sheets (`Fuel`, `PointMasses`, `MassCases`, `LoadCases`, `Gauges`), each
+/// absent or empty (header only) when not used; the mass cases default (no MassCases sheet, or
+/// one without rows) to MTOW with full tanks and, with an MZFW, MZFW with empty tanks.
 fn sheet_lists(
     sheets: &SheetSet,
     stations: &[Station],
@@ -459,7 +460,8 @@ fn sheet_lists(
         Some(t) => read_point_masses(t, stations, y_root, y_tip, warnings)?,
         None => vec![],
     };
-    let mass_cases = match sheets.table("MassCases")? {
+    // an empty MassCases sheet (the template's) is as good as none
+    let mass_cases = match sheets.table("MassCases")?.filter(|t| !t.rows.is_empty()) {
         Some(t) => read_mass_cases(&t, &tanks, mtow_kg)?,
         None => {
             let mut v = vec![MassCase { name: "MTOW".into(), mass_kg: mtow_kg, fuel_fill: vec![1.0; tanks.len()] }];
@@ -752,9 +754,6 @@ fn read_mass_cases(t: &Table, tanks: &[FuelTank], mtow_kg: f64) -> Result<Vec<Ma
         })?;
         out.push(MassCase { name: n, mass_kg: m, fuel_fill: fill });
     }
-    if out.is_empty() {
-        return Err(InputError::new(Location::sheet(&t.file, &t.sheet), "the MassCases sheet has no cases"));
-    }
     Ok(out)
 }
 
@@ -873,6 +872,9 @@ mod tests {
     #[test]
     fn a_value_outside_its_catalogue_range_names_the_cell() {
         let e = build_aircraft(&sheets(&[("safety_factor", 0.9)]), "t", Path::new(".")).unwrap_err();
-        assert_eq!(e.to_string(), "t.xlsx: Aircraft!B9: parameter 'safety_factor' must be at least 1.0, found 0.9");
+        assert_eq!(
+            e.to_string(),
+            "t.xlsx: Aircraft!B9 (safety_factor): parameter 'safety_factor' must be at least 1.0, found 0.9"
+        );
     }
 }

@@ -189,7 +189,7 @@ impl Table {
             let (key, unit) = split_header(&raw);
             if let Some(prev) = columns.iter().find(|c| c.key == key) {
                 return Err(InputError::new(
-                    loc(header_row, col),
+                    loc(header_row, col).with_header(raw.trim()),
                     format!(
                         "duplicated column '{}' (already in column {})",
                         raw.trim(),
@@ -230,10 +230,22 @@ impl Table {
         Ok(Table { file: file.to_string(), sheet: sheet.to_string(), header_row, columns, rows, rows_after_blank })
     }
 
-    /// Index (into `columns`) of the column with `key`.
+    /// Index (into `columns`) of the column with `key`. A column with a header but no value in
+    /// any row (the template's unused columns) is as good as none: `None`, so that its default
+    /// or alternative applies (an empty `h_front [m]` beside a filled `t_c [-]`).
     pub fn find(&self, key: &str) -> Option<usize> {
+        self.find_header(key).filter(|&i| !self.is_empty_column(i))
+    }
+
+    /// Index of the column headed `key`, filled or not.
+    fn find_header(&self, key: &str) -> Option<usize> {
         let k = normalise_key(key);
         self.columns.iter().position(|c| c.key == k)
+    }
+
+    /// True when the table has rows and column `col` is blank in every one of them.
+    fn is_empty_column(&self, col: usize) -> bool {
+        !self.rows.is_empty() && self.rows.iter().all(|r| r.cells.get(col).is_none_or(Cell::is_blank))
     }
 
     /// The column with `key`, or an error naming the sheet and the closest header.
@@ -244,6 +256,12 @@ impl Table {
     /// The error for a missing column `key` (shown as `example`), with a "did you mean" hint
     /// when a header is close to it.
     pub fn missing(&self, key: &str, example: &str) -> InputError {
+        if let Some(col) = self.find_header(key) {
+            return InputError::new(
+                self.header_location(col),
+                format!("column '{}' has no values: expected '{example}' filled in every row", self.columns[col].raw),
+            );
+        }
         let mut e = InputError::new(
             Location::sheet(&self.file, &self.sheet).with_row(self.header_row),
             format!("missing column '{example}'"),
@@ -274,14 +292,16 @@ impl Table {
             .map(|(_, c)| c.raw.clone())
     }
 
-    /// Location of a cell given a row and a column position in `columns`.
+    /// Location of a cell given a row and a column position in `columns`, naming its header.
     pub fn location(&self, row: &TableRow, col: usize) -> Location {
         Location::cell(&self.file, &self.sheet, row.sheet_row, self.columns[col].index)
+            .with_header(&self.columns[col].raw)
     }
 
     /// Location of the header cell of column `col`.
     pub fn header_location(&self, col: usize) -> Location {
         Location::cell(&self.file, &self.sheet, self.header_row, self.columns[col].index)
+            .with_header(&self.columns[col].raw)
     }
 
     /// The SI factor of column `col` for quantity `dim`, or an error at the header cell.
@@ -412,7 +432,7 @@ mod tests {
         let e = tab.number(&tab.rows[1], c, Dimension::Length).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "a.xlsx: Stations!B4: expected a number in 'chord [mm]', found \"6,35\" (use a point as the decimal separator)"
+            "a.xlsx: Stations!B4 (chord [mm]): expected a number in 'chord [mm]', found \"6,35\" (use a point as the decimal separator)"
         );
     }
 
@@ -420,13 +440,13 @@ mod tests {
     fn duplicated_and_missing_headers_are_reported() {
         let grid = vec![vec![t("y [m]"), t("Y [mm]")]];
         let e = Table::from_grid("a.csv", "Stations", grid, 1, 0).unwrap_err();
-        assert!(e.to_string().contains("Stations!B1: duplicated column 'Y [mm]'"), "{e}");
+        assert!(e.to_string().contains("a.csv line 1, column Y [mm]: duplicated column 'Y [mm]'"), "{e}");
         let grid = vec![vec![t("y [m]"), t("chrd [m]")]];
         let tab = Table::from_grid("a.csv", "Stations", grid, 1, 0).unwrap();
         let e = tab.require("chord", "chord [m]").unwrap_err();
         assert_eq!(
             e.to_string(),
-            "a.csv: Stations row 1: missing column 'chord [m]' (did you mean 'chord [m]' instead of 'chrd [m]'?)"
+            "a.csv line 1: missing column 'chord [m]' (did you mean 'chord [m]' instead of 'chrd [m]'?)"
         );
     }
 
@@ -447,7 +467,7 @@ mod tests {
     fn values_without_header_are_refused() {
         let grid = vec![vec![t("y [m]"), Cell::Empty], vec![Cell::Number(1.0), Cell::Number(2.0)]];
         let e = Table::from_grid("a.csv", "Stations", grid, 1, 0).unwrap_err();
-        assert!(e.to_string().starts_with("a.csv: Stations!B2: value 2 has no column header"), "{e}");
+        assert!(e.to_string().starts_with("a.csv line 2, column 2: value 2 has no column header"), "{e}");
     }
 
     #[test]

@@ -24,7 +24,7 @@ fn overlapping_tanks_are_an_error_at_the_start_cell() {
     )
     .unwrap();
     let e = error_of(&dir);
-    assert!(e.contains("Fuel.csv: Fuel!B3:"), "{e}");
+    assert!(e.contains("Fuel.csv line 3, column y_start [m]:"), "{e}");
     assert!(e.contains("tank 'outer' (14 … 17.0085 m) overlaps tank 'inner' (2.5 … 14.603 m)"), "{e}");
     // end to end (Baruna's own tanks) is not an overlap
     let ok = baruna_csv_in(&tmp.path().join("ok"));
@@ -56,7 +56,7 @@ fn point_mass_pitch_inertia_is_read_in_its_unit() {
     )
     .unwrap();
     let e = error_of(&dir);
-    assert!(e.contains("PointMasses.csv: PointMasses!E2:"), "{e}");
+    assert!(e.contains("PointMasses.csv line 2, column pitch_inertia [kg m2]:"), "{e}");
     assert!(e.contains("expected a pitch inertia ≥ 0, found -5"), "{e}");
 }
 
