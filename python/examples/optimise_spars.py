@@ -5,7 +5,7 @@ The sizing makes every margin of the sized box ≥ 0 by construction (each thick
 to its criteria), so the margin constraint guards the result rather than shaping it: alone it
 would let the optimiser narrow the box to its bounds (the covers are strength-sized, their mass
 follows the depth, deepest near 0.3 c). The first torsion frequency at MTOW is kept no lower
-than the baseline design's (25.9 Hz; torsional stiffness is what a narrower box loses), which
+than the baseline design's (47.8 Hz; torsional stiffness is what a narrower box loses), which
 gives an interior optimum of the spar positions. Result and discussion: docs/python.md.
 
     python python/examples/optimise_spars.py          # from the repository root
@@ -22,7 +22,7 @@ from wingbox.openmdao import COMPONENTS, WingboxComp
 
 INPUT = "aircraft/male-uav.xlsx"
 BOUNDS = {"front_spar": (0.10, 0.30), "rear_spar": (0.50, 0.75), "rib_pitch": (0.20, 0.80)}
-F_TORSION_MIN_HZ = 25.9
+F_TORSION_MIN_HZ = 47.8
 
 
 def optimise() -> dict:

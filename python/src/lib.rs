@@ -92,12 +92,12 @@ fn size(
     let iterate = iterate.then_some(IterationSettings { tolerance, max_iterations });
     let opts = size_options(py, method, cases, iterate, quirks, structure)?;
     let ac = aircraft_of(py, aircraft)?;
-    let (model, source) = {
+    let (model, source, design_source) = {
         let a = ac.borrow(py);
-        (a.model.clone(), a.source.clone())
+        (a.model.clone(), a.source.clone(), wingbox::report::design_thickness_source(&a.sheets))
     };
     let result = py.detach(|| wingbox::size(&model, &opts)).py_err(py)?;
-    Ok(run::Run::new(result, source.display, source.absolute))
+    Ok(run::Run::new(result, source.display, source.absolute, design_source))
 }
 
 /// The parameter catalogue (`src/model/catalogue.rs`): one dict per `Aircraft` parameter with

@@ -23,6 +23,9 @@ pub struct Run {
     input: String,
     /// The input file (never written over).
     input_path: PathBuf,
+    /// Where the input's Sources sheet says the as-designed thicknesses come from (the Summary
+    /// sheet quotes it, as the CLI's does).
+    design_source: Option<String>,
     /// The JSON document as a value (made once, on the first access).
     value: OnceLock<serde_json::Value>,
     /// The whole document as Python objects (made once).
@@ -31,8 +34,8 @@ pub struct Run {
 
 impl Run {
     /// The run of the input `input` (as given) at `input_path`.
-    pub fn new(run: SizingRun, input: String, input_path: PathBuf) -> Run {
-        Run { run, input, input_path, value: OnceLock::new(), document: PyOnceLock::new() }
+    pub fn new(run: SizingRun, input: String, input_path: PathBuf, design_source: Option<String>) -> Run {
+        Run { run, input, input_path, design_source, value: OnceLock::new(), document: PyOnceLock::new() }
     }
 
     fn json_value(&self) -> Result<&serde_json::Value, Error> {
@@ -48,7 +51,7 @@ impl Run {
     }
 
     fn workbook_bytes(&self) -> Result<Vec<u8>, Error> {
-        report::workbook_bytes(&self.run, &self.input, false)
+        report::workbook_bytes_with_sources(&self.run, &self.input, false, self.design_source.as_deref())
             .map_err(|e| Error::Output { path: "workbook".into(), message: e.to_string() })
     }
 }

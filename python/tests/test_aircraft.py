@@ -48,9 +48,15 @@ def test_stations_are_the_sheet_columns():
     with open(ROOT / "aircraft/baruna/Stations.csv", newline="", encoding="utf-8") as f:
         rows = list(csv.DictReader(f))
     header = {k.split(" [")[0]: k for k in rows[0]}
+    # the model's stations: the sheet's rows, plus the station wingbox adds at the side of body
+    # (docs/method.md §5.10) when no row is there
+    y = ac.stations["y"].tolist()
+    sheet_y = [float(r[header["y"]]) for r in rows]
+    assert [v for v in y if v not in sheet_y] == [ac["side_of_body"]]
+    at = [y.index(v) for v in sheet_y]
     for key in ("y", "chord", "x_le", "cl"):
         # the sheet's metres and pure numbers, read as written
-        assert ac.stations[key].tolist() == [float(r[header[key]]) for r in rows], key
+        assert [ac.stations[key][i] for i in at] == [float(r[header[key]]) for r in rows], key
     assert ac.stations["y"].dtype == np.float64
     assert np.isnan(ac.stations["t_skin_upper"]).all() == (header.get("t_skin_upper") is None)
 
@@ -126,10 +132,12 @@ def test_a_refused_value_raises_the_readers_located_error_and_changes_nothing(cl
         ac["rear_spar"] = 0.1
     e = info.value
     # the CLI's message for the sheet holding the value (wingbox validate), file and cell included
-    assert str(e).startswith("baruna/Aircraft.csv: Aircraft!B")
+    assert str(e).startswith("baruna/Aircraft.csv line ")
     assert str(e) in cli_text
     assert (e.file, e.sheet, e.column, e.cell) == ("baruna/Aircraft.csv", "Aircraft", "B", f"B{e.row}")
-    assert e.location == f"baruna/Aircraft.csv: Aircraft!B{e.row}"
+    # the CSV form of the location (docs/design.md §7): line and parameter name
+    assert e.location.startswith("baruna/Aircraft.csv line ") and e.location.endswith("(rear_spar)")
+    assert str(e).startswith(e.location + ": ")
     assert "rear_spar (0.1) must lie aft of front_spar (0.2)" in e.message
     assert ac["rear_spar"] == 0.65 and ac.changes == []
     assert wingbox.size(ac).to_json() == before
