@@ -178,6 +178,8 @@ pub struct AircraftDoc {
     min_gauge_skin: Num,
     min_gauge_web: Num,
     min_gauge_rib: Num,
+    #[serde(flatten)]
+    structure: StructureInputsDoc,
     wing_lift_fraction: Num,
     lift_scaling: &'static str,
     cases: &'static str,
@@ -185,6 +187,38 @@ pub struct AircraftDoc {
     mass_cases: Vec<MassCaseDoc>,
     tanks: Vec<TankDoc>,
     point_masses: Vec<PointMassDoc>,
+}
+
+/// The structural inputs of the ribs, the fuel head and the spars (docs/method.md §7.4, §7.5,
+/// §7.8), in `aircraft` beside the other parameters.
+#[derive(Debug, Clone, Serialize)]
+pub struct StructureInputsDoc {
+    rib_stiffener_pitch: Option<Num>,
+    rib_stiffener_area: Option<Num>,
+    rib_stiffener_inertia: Option<Num>,
+    fuel_density: Num,
+    web_design: &'static str,
+    tension_field_threshold: Num,
+    web_stiffener_area: Option<Num>,
+    spar_cap_width: Num,
+    spar_cap_bending_fraction: Num,
+}
+
+impl StructureInputsDoc {
+    fn of(ac: &Aircraft) -> Self {
+        let (rs, sp) = (ac.stiffening.rib_stiffeners, &ac.spars);
+        StructureInputsDoc {
+            rib_stiffener_pitch: opt(rs.map(|r| r.pitch_m)),
+            rib_stiffener_area: opt(rs.map(|r| r.area_m2)),
+            rib_stiffener_inertia: opt(rs.map(|r| r.inertia_m4)),
+            fuel_density: Num(ac.fuel_density_kg_m3),
+            web_design: sp.web_design.name(),
+            tension_field_threshold: Num(sp.tension_field_threshold_m),
+            web_stiffener_area: opt(sp.web_stiffener_area_m2),
+            spar_cap_width: Num(sp.cap_width_m),
+            spar_cap_bending_fraction: Num(sp.cap_bending_fraction),
+        }
+    }
 }
 
 impl AircraftDoc {
@@ -233,6 +267,7 @@ impl AircraftDoc {
             min_gauge_skin: Num(g.skin_m),
             min_gauge_web: Num(g.web_m),
             min_gauge_rib: Num(g.rib_m),
+            structure: StructureInputsDoc::of(ac),
             wing_lift_fraction: Num(ac.wing_lift_fraction),
             lift_scaling: ac.lift_scaling.name(),
             cases: ac.cases_mode.name(),
