@@ -250,8 +250,9 @@ fn sizes_that_would_exhaust_memory_are_refused() {
 
 /// The station limit counts the stations given, not the sections wingbox adds: the second
 /// section of a kink (`model::split_kinks`) and the side-of-body station. 100 000 stations with
-/// a kink and a side of body between two of them (100 002 sections, as Baruna-1 refined to
-/// 100 000 stations gives) are accepted; 100 001 stations are not.
+/// a kink and a side of body between two of them (100 002 sections) are accepted, as is
+/// Baruna-1 refined to 100 000 stations (100 001 sections: its side-of-body station at 2.5 m
+/// added, `docs/performance.md`); 100 001 stations are not.
 #[test]
 fn the_station_limit_counts_the_stations_given() {
     let added = |n: usize| {
