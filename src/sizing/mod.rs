@@ -102,6 +102,47 @@ pub struct SparResults {
     pub cap_rear: Vec<caps::CapResult>,
 }
 
+/// Which spar.
+#[derive(Clone, Copy)]
+enum Side {
+    Front,
+    Rear,
+}
+
+impl SparResults {
+    fn push(&mut self, side: Side, design: crate::model::WebDesign, loads: caps::CapLoads, cap: caps::CapResult) {
+        let (d, l, c) = match side {
+            Side::Front => (&mut self.design_front, &mut self.cap_loads_front, &mut self.cap_front),
+            Side::Rear => (&mut self.design_rear, &mut self.cap_loads_rear, &mut self.cap_rear),
+        };
+        d.push(design);
+        l.push(loads);
+        c.push(cap);
+    }
+}
+
+/// The design loads of one spar's caps (docs/method.md §7.8): the bending share
+/// f |M|/(2 h) of the largest |M| and, behind a tension-field web of the sized thickness, its
+/// diagonal-tension load k q h_web/2.
+fn spar_cap_loads(
+    ac: &Aircraft,
+    sec: &BoxSection,
+    (m_abs, m_case): (f64, usize),
+    (web, loads, panel, design, h_web_m): (&ComponentResult, &webs::WebLoads, &WebPanel, crate::model::WebDesign, f64),
+) -> caps::CapLoads {
+    let diagonal_tension_n = if design == crate::model::WebDesign::TensionField {
+        tension_field::DiagonalTension::of(web.thickness_m, loads.q_npm, panel).cap_load_n(loads.q_npm, h_web_m)
+    } else {
+        0.0
+    };
+    caps::CapLoads {
+        bending_n: ac.spars.cap_bending_fraction * m_abs / (2.0 * sec.depth_m),
+        bending_case: m_case,
+        diagonal_tension_n,
+        diagonal_tension_case: loads.case,
+    }
+}
+
 /// The sizing of the whole half wing.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Sizing {
@@ -352,43 +393,12 @@ pub fn size(ac: &Aircraft, cases: &[LoadCase], loads: &SpanLoads) -> Sizing {
         design.skin_lower.push(d.t_skin_lower_m.map(|t| covers::check_cover(t, &lo, &panels.lower, g.skin_m)));
         design.web_front.push(d.t_web_front_m.map(|t| webs::check_web(t, &front_loads, &fp, front_design, g.web_m)));
         design.web_rear.push(d.t_web_rear_m.map(|t| webs::check_web(t, &rear_loads, &rp, rear_design, g.web_m)));
-        let (m_abs, m_case) = env.m.abs_max(s);
-        for (web, loads, panel, des, h, out_loads, out_cap, out_design) in [
-            (
-                &front,
-                &front_loads,
-                &fp,
-                front_design,
-                sec.h_front_m,
-                &mut spars.cap_loads_front,
-                &mut spars.cap_front,
-                &mut spars.design_front,
-            ),
-            (
-                &rear,
-                &rear_loads,
-                &rp,
-                rear_design,
-                sec.h_rear_m,
-                &mut spars.cap_loads_rear,
-                &mut spars.cap_rear,
-                &mut spars.design_rear,
-            ),
+        for (web, loads, panel, des, h, side) in [
+            (&front, &front_loads, &fp, front_design, sec.h_front_m, Side::Front),
+            (&rear, &rear_loads, &rp, rear_design, sec.h_rear_m, Side::Rear),
         ] {
-            let dt = tension_field::DiagonalTension::of(web.thickness_m, loads.q_npm, panel);
-            let cap_loads = caps::CapLoads {
-                bending_n: ac.spars.cap_bending_fraction * m_abs / (2.0 * sec.depth_m),
-                bending_case: m_case,
-                diagonal_tension_n: if des == crate::model::WebDesign::TensionField {
-                    dt.cap_load_n(loads.q_npm, h)
-                } else {
-                    0.0
-                },
-                diagonal_tension_case: loads.case,
-            };
-            out_cap.push(caps::size_cap(&cap_loads, &ac.materials.spar, ac.spars.cap_width_m));
-            out_loads.push(cap_loads);
-            out_design.push(des);
+            let cap_loads = spar_cap_loads(ac, sec, (m_abs, m_case), (web, loads, panel, des, h));
+            spars.push(side, des, cap_loads, caps::size_cap(&cap_loads, &ac.materials.spar, ac.spars.cap_width_m));
         }
         design.rib.push(d.t_rib_m.map(|t| {
             // the crushing load of the as-designed covers when given, else of the sized ones
