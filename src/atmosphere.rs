@@ -4,7 +4,7 @@
 //!
 //! This module's one job: given a geopotential altitude, say what the standard air is like
 //! there, and convert between equivalent, true and Mach airspeeds. Every other stage uses this
-//! one implementation (reference `far25-and-sizing.md` §0 item 5).
+//! one implementation (`docs/far25-and-sizing.md` §0 item 5).
 //!
 //! Constants and formulas are those of docs/far25-and-sizing.md §2 (US Standard Atmosphere 1976 summary,
 //! scipp.ucsc.edu; constants ICAO Doc 7488/3):

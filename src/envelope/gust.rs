@@ -2,7 +2,7 @@
 //! velocity Uref of 25.341(a)(5)(i), the airplane mass ratio μ, the gust alleviation factor Kg
 //! and the gust load-factor increment Δn.
 //!
-//! Sources (reference `far25-and-sizing.md`): Pratt & Walker, NACA Report 1206 / Pratt,
+//! Sources (`docs/far25-and-sizing.md`): Pratt & Walker, NACA Report 1206 / Pratt,
 //! NACA TN 2964; pre-Amdt 25-86 14 CFR 25.341 and 14 CFR 23.341, 23.333(c) (§1.15, §1.16);
 //! 14 CFR 25.341(a)(5)(i) Amdt 25-141 for Uref (§1.9).
 

@@ -1,7 +1,7 @@
 //! Limit maneuvering load factors of each regulation: the positive factor n_pos, the negative
 //! factor n_neg held up to VC, and the negative factor at VD that the negative branch runs to.
 //!
-//! Sources (reference `far25-and-sizing.md`): 14 CFR 25.337(b)(c) (§1.8), 25.333(b) (§1.6);
+//! Sources (`docs/far25-and-sizing.md`): 14 CFR 25.337(b)(c) (§1.8), 25.333(b) (§1.6);
 //! 14 CFR 23.333(b), 23.337 pre-Amdt 23-64 (§1.16).
 
 use super::us_units::lbf_from_n;

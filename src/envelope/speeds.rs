@@ -1,7 +1,7 @@
 //! Design airspeeds (all EAS): stall speeds VS1 and the negative 1-g stall speed, VA, VB, VC,
 //! VD, their regulatory minimums and checks, and the Mach limitation of VC/VD at altitude.
 //!
-//! Sources (reference `far25-and-sizing.md`): 14 CFR 25.335(a)–(d) (§1.7) with the unit trap of
+//! Sources (`docs/far25-and-sizing.md`): 14 CFR 25.335(a)–(d) (§1.7) with the unit trap of
 //! §0 item 3; 14 CFR 23.335 pre-Amdt 23-64 (§1.16); docs/method.md §3 (VS1, VA, VD = 1.25 VC default).
 
 use super::us_units::{kt_from_mps, mps_from_kt, psf_from_pa};

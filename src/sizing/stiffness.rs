@@ -4,7 +4,7 @@
 //! The idealisation is the thin-walled one of Megson, *Aircraft Structures for Engineering
 //! Students*, 3rd ed., ch. 9 (§9.1 bending, §9.5 Bredt–Batho torsion of closed sections, §9.6
 //! torsion of open sections; the same chapters are 15–18 of his *Introduction to Aircraft
-//! Structural Analysis*, whose Ex 18.2 is reference `far25-and-sizing.md` §7 WE-3):
+//! Structural Analysis*, whose Ex 18.2 is `docs/far25-and-sizing.md` §7 WE-3):
 //!
 //! * the two covers are flat plates of width b (the box width between spars) whose mid-planes
 //!   lie at z = ±h/2, h the mean spar depth ([`BoxSection::depth_m`]); z is measured up from
@@ -155,7 +155,7 @@ pub enum StiffnessError {
 /// The modulus-weighted form of J = 4A²/∮ds/t (thin-walled single cell, A the area enclosed by
 /// the wall mid-line): Megson, *Aircraft Structures for Engineering Students*, 3rd ed., §9.5,
 /// eq. 9.49 (Bredt–Batho, T = 2Aq) and eq. 9.52 (dθ/dz = T/(4A²) ∮ ds/(Gt), so
-/// GJ = T/(dθ/dz)); reference `far25-and-sizing.md` §4.2 (D. Johnson eqs 2.31, 2.39, 2.40).
+/// GJ = T/(dθ/dz)); `docs/far25-and-sizing.md` §4.2 (D. Johnson eqs 2.31, 2.39, 2.40).
 /// Returns 0 when a wall has zero thickness (open cell).
 ///
 /// ```

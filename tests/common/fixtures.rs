@@ -1,4 +1,4 @@
-//! Airplanes and reference tables of reference `far25-and-sizing.md` used by several physics
+//! Airplanes and reference tables of `docs/far25-and-sizing.md` used by several physics
 //! tests.
 
 use wingbox::envelope::us_units::{mps_from_kt, FOOT_M};

@@ -9,7 +9,7 @@ use wingbox::report::vn_svg::{vn_svg, vn_svg_grid, VnSvgError};
 
 /// Baruna-1-like transport: MTOW 144 560 kg, S = 200 m², span 40.02 m, cl_max 1.6 (assumed),
 /// VC 151, VD 236, VA 86 m/s EAS given (thesis Table 3.8), altitudes 0 and 6 000 m; mac, cl_alpha
-/// and cl_min by the DESIGN §4 defaults (S/b, Helmbold, −0.8 cl_max).
+/// and cl_min by the docs/design.md §4 defaults (S/b, Helmbold, −0.8 cl_max).
 fn baruna_like() -> Aircraft {
     let mut ac = rectangular_wing(3);
     ac.name = "baruna-like".into();

@@ -1,4 +1,4 @@
-//! Safe outputs (DESIGN §7): an output that cannot be written is a clear error with exit 1 and
+//! Safe outputs (docs/design.md §7): an output that cannot be written is a clear error with exit 1 and
 //! leaves no temporary file; an output never replaces an input (same path, symbolic or hard
 //! link, or a file inside an input folder); and no command changes a byte of its input.
 

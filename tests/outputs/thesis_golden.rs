@@ -1,6 +1,6 @@
 //! Golden test of method `baruna-thesis`: with every quirk on, each printed column of the
 //! thesis Appendices B1, B2, B3, C1, D1, D2, D3 (`tests/data`, see SOURCES.md) is recomputed
-//! from `inputs.csv` and the constants of FINDINGS §2, for all 40 rows, to within one unit of the
+//! from `inputs.csv` and the constants of docs/baruna-findings.md §2, for all 40 rows, to within one unit of the
 //! cell's last printed digit (or 1e-6 relative).
 
 use crate::common::thesis::{last_digit_unit, parse_cell, read_csv, read_inputs, table_file};

@@ -1,7 +1,7 @@
 //! Each quirk switch of method `baruna-thesis`, turned off alone, reproduces the root effect that
-//! FINDINGS §5 lists (tolerance 0.5 %), and the §6 variants A–E are reproduced by subsets of
-//! switches. Where this implementation differs from a FINDINGS number by more than 0.5 %, the test
-//! states why and reproduces the FINDINGS number from the way it was computed.
+//! docs/baruna-findings.md §5 lists (tolerance 0.5 %), and the §6 variants A–E are reproduced by subsets of
+//! switches. Where this implementation differs from a docs/baruna-findings.md number by more than 0.5 %, the test
+//! states why and reproduces the docs/baruna-findings.md number from the way it was computed.
 
 use crate::common::thesis::{assert_rel, read_inputs};
 use wingbox::analysis::baruna_thesis::formulas as f;
@@ -21,7 +21,7 @@ fn thesis() -> ThesisSheet {
 }
 
 /// The rib chain of D3 with the *printed* (un-corrected) equivalent panel thickness and I_sp,
-/// and a given moment: how FINDINGS §5 #1 and #4 computed their rib thicknesses.
+/// and a given moment: how docs/baruna-findings.md §5 #1 and #4 computed their rib thicknesses.
 fn rib_with_printed_panel_mm(moment_nm: f64) -> f64 {
     let printed = thesis();
     let d3 = &printed.d3[0];
@@ -39,7 +39,7 @@ fn lever_arm_in_metres_5_1() {
     let s = sheet(&["lever_arm=metres"]);
     assert_rel("M0 [kNm]", s.rows[0].combined_moment_nm / 1e3, 15_014.0, TOL);
     assert_rel("t_skin0 [mm]", s.rows[0].t_skin_mm, 7.72, TOL);
-    // FINDINGS: "rib (with the workbook I) 39.4 → 291 mm": the rib chain with the printed panel
+    // docs/baruna-findings.md: "rib (with the workbook I) 39.4 → 291 mm": the rib chain with the printed panel
     // thickness (and hence the printed I_sp) and the new M.
     assert_rel("t_rib0, printed I [mm]", rib_with_printed_panel_mm(s.rows[0].combined_moment_nm), 291.0, TOL);
     // Composed chain: the thicker skin (7.72 mm) also enters t_e and I_sp (F ∝ M²/t_e³), so the
@@ -49,20 +49,20 @@ fn lever_arm_in_metres_5_1() {
 
 #[test]
 fn strip_width_actual_5_2() {
-    // FINDINGS §4(a): real Σ l·Δy = 529.8 kN (532.6 kN if the tip strip is kept).
+    // docs/baruna-findings.md §4(a): real Σ l·Δy = 529.8 kN (532.6 kN if the tip strip is kept).
     let s = sheet(&["strip_width=actual"]);
     assert_rel("Σ lift, tip zeroed [kN]", s.c1[1].shear_n / 1e3, 529.8, 1e-3);
     let s_tip = sheet(&["strip_width=actual", "tip_overrides=computed"]);
     assert_rel("Σ lift, tip kept [kN]", s_tip.c1[1].shear_n / 1e3, 532.6, 1e-3);
 
-    // FINDINGS §5 #2: V 2270.5 → 565.8 kN "(n = 3.15, row-0 duplicate dropped, workbook masses)".
+    // docs/baruna-findings.md §5 #2: V 2270.5 → 565.8 kN "(n = 3.15, row-0 duplicate dropped, workbook masses)".
     // Row 1 does not depend on row 0, so strip_width alone gives it there:
     let v1 = s.rows[1].combined_shear_n;
     let both = sheet(&["strip_width=actual", "root_row_duplicate=station"]);
     assert_eq!(both.rows[0].combined_shear_n, v1);
     // This implementation: 575.93 kN. The sheet's tip hand edit (CSF_tip := 0, tip_overrides on)
-    // drops the tip row's wing + fuel weight (−10.14 kN at n = 3.15) from every shear; FINDINGS
-    // kept that weight while keeping the tip lift zeroed. Adding it back gives FINDINGS' number:
+    // drops the tip row's wing + fuel weight (−10.14 kN at n = 3.15) from every shear; docs/baruna-findings.md
+    // kept that weight while keeping the tip lift zeroed. Adding it back gives docs/baruna-findings.md' number:
     assert_rel("V0 [kN]", v1 / 1e3, 575.93, 1e-4);
     let tip_weight = s.b1[39].weight_n_n + s.b2[39].fuel_weight_n;
     assert_rel("tip row weight [kN]", tip_weight / 1e3, -10.141, 1e-3);
@@ -71,7 +71,7 @@ fn strip_width_actual_5_2() {
 
 #[test]
 fn moment_rule_exact_equals_the_moment_of_the_point_loads() {
-    // Not a FINDINGS §5 line: the trapezoid of point-load shears lends half of each row's own
+    // Not a docs/baruna-findings.md §5 line: the trapezoid of point-load shears lends half of each row's own
     // load an arm about its station. The exact rule is Σ_{j>k} w_j (η_j − η_k) — checked directly,
     // alone and with everything corrected (arms in metres there).
     for (assignments, semi_span) in [(vec!["moment_rule=exact"], 1.0), (vec!["all=off"], 20.01)] {
@@ -105,7 +105,7 @@ fn ultimate_factor_5_4() {
     assert_rel("t_skin0 [mm]", r.t_skin_mm, 3.256, TOL);
     assert_rel("t_front0 [mm]", r.t_front_mm, 14.227, TOL);
     assert_rel("t_rear0 [mm]", r.t_rear_mm, 14.227, TOL);
-    // FINDINGS: t_rib → 51.66 mm = 39.4235·1.5^(2/3): the crush load × 1.5² with the printed
+    // docs/baruna-findings.md: t_rib → 51.66 mm = 39.4235·1.5^(2/3): the crush load × 1.5² with the printed
     // panel thickness held. Composed, the 3.256 mm skin enters t_e and I_sp too (F ∝ M²/t_e³):
     assert_rel("t_rib0, printed I [mm]", rib_with_printed_panel_mm(r.combined_moment_nm), 51.66, TOL);
     assert_rel("t_rib0, composed [mm]", r.t_rib_mm, 45.831, 1e-4);
@@ -125,7 +125,7 @@ fn n_precedence_fixed_5_5() {
 fn torque_integrated_5_6() {
     let s = sheet(&["torque_integrated=integrated"]);
     assert_rel("T0 [kNm]", s.rows[0].torque_nm / 1e3, 141.7, TOL);
-    // the sheet's torsion term with the integrated T (FINDINGS §5 #7: "would give 181 406")
+    // the sheet's torsion term with the integrated T (docs/baruna-findings.md §5 #7: "would give 181 406")
     assert_rel("q_T front, c/h form [N/m]", s.d2[0].q_torsion_front_n_per_m, 181_406.0, TOL);
     let printed_sum: f64 = thesis().d2.iter().map(|r| r.torque_nm).sum();
     assert_rel("Σ of the workbook strips [kNm]", printed_sum / 1e3, 167.4, TOL);
@@ -180,11 +180,11 @@ fn isp_formula_box_5_10_to_12() {
 fn wing_mass_weight_statement_5_13() {
     let s = sheet(&["wing_mass=weight_statement"]);
     let v0 = s.rows[0].combined_shear_n;
-    // within 0.5 % of FINDINGS' 2753.9 kN …
+    // within 0.5 % of docs/baruna-findings.md' 2753.9 kN …
     assert_rel("V0 [kN]", v0 / 1e3, 2753.9, TOL);
-    // … and the 0.17 % left is the tip row again: FINDINGS removed the whole mass difference
+    // … and the 0.17 % left is the tip row again: docs/baruna-findings.md removed the whole mass difference
     // (17 748.81 − 2103.75 kg)·g·n, including the tip row's share, which the sheet's CSF_tip := 0
-    // never counted. Adding that share of the change back gives FINDINGS' number exactly.
+    // never counted. Adding that share of the change back gives docs/baruna-findings.md' number exactly.
     assert_rel("V0 here [kN]", v0 / 1e3, 2749.144, 1e-6);
     let t = thesis();
     let tip_share_change = -(t.b1[39].weight_n_n - s.b1[39].weight_n_n);
@@ -275,7 +275,7 @@ fn fuel_section_keeps_the_total_5_15() {
 
 // ---------------------------------------------------------------- §6 consistent chain
 
-/// FINDINGS §6: strips in metres (edges at mid-points, 0 and b/2), row 0 a station, masses per
+/// docs/baruna-findings.md §6: strips in metres (edges at mid-points, 0 and b/2), row 0 a station, masses per
 /// unit span, engines point loads, arms in metres, torque ∫q_c c² cm dy, sizing §5 #5, 7, 9, 10–12
 /// — everything corrected except the switches listed.
 fn variant(kept: &[&str], corrected: &[&str]) -> ThesisSheet {

@@ -1,9 +1,9 @@
-//! ISA against the check values of reference `far25-and-sizing.md` §2 (US Standard Atmosphere
+//! ISA against the check values of `docs/far25-and-sizing.md` §2 (US Standard Atmosphere
 //! 1976 formulas, computed there in double precision) and the EAS/TAS/Mach conversions.
 
 use wingbox::atmosphere::{self, AtmosphereError, IsaState};
 
-/// (h [m], T [K], p [Pa], ρ [kg/m³], σ [-]) — reference §2 table, all rows.
+/// (h [m], T [K], p [Pa], ρ [kg/m³], σ [-]) — docs/far25-and-sizing.md §2 table, all rows.
 const CHECK_VALUES: [(f64, f64, f64, f64, f64); 8] = [
     (0.0, 288.15, 101_325.0, 1.22500, 1.00000),
     (3_048.0, 268.34, 69_681.6, 0.90464, 0.73848),

@@ -1,5 +1,5 @@
 //! Whole V-n diagrams and the case matrix built from `model::example::rectangular_wing`
-//! fixtures: the §6d transport and §6e Part 23 examples of reference `far25-and-sizing.md`,
+//! fixtures: the §6d transport and §6e Part 23 examples of `docs/far25-and-sizing.md`,
 //! the negative branch, Mach limitation, warnings, errors, ids and JSON keys.
 
 use crate::common::fixtures::transport_6d;
@@ -90,7 +90,7 @@ fn part23_example_6e() {
     assert!(close(kt(d.vc_eas_mps), 123.829, 5e-4)); // VC,min = 33 √(W/S), derived
     assert!(close(kt(d.vd_eas_mps), 173.361, 5e-4)); // 1.4 VC,min > 1.25 VC
                                                      // §6e prints n_gust in the 498 form of 23.341, n = 1 + Kg Ude V a/(498 W/S); wingbox's
-                                                     // consistent-unit Δn is that times 498/498.53 (reference §1.15, 498.53 = 2/(ρ0·1.68781)).
+                                                     // consistent-unit Δn is that times 498/498.53 (docs/far25-and-sizing.md §1.15, 498.53 = 2/(ρ0·1.68781)).
     let slug_per_ft3 = (POUND_KG * G0_MPS2 / FOOT_M) / FOOT_M.powi(3); // kg/m³
     let k498 = 2.0 / (1.225 / slug_per_ft3 * (KNOT_MPS / FOOT_M));
     assert!(close(k498, 498.53, 0.01), "{k498}");

@@ -1,5 +1,5 @@
 //! Envelope formulas one by one, against published or reference values
-//! (reference `far25-and-sizing.md` §6a, §6b, §7 WE-1, §1.15, §1.16).
+//! (`docs/far25-and-sizing.md` §6a, §6b, §7 WE-1, §1.15, §1.16).
 
 use crate::common::close;
 use crate::common::fixtures::UREF_6B_FPS;
@@ -13,7 +13,7 @@ use wingbox::model::Regulation;
 
 #[test]
 fn n_pos_25_337b_ends_of_the_formula() {
-    // n = 2.5 at W = 50 000 lb; n = 3.8 at W = 4 117.6 lb (reference §0 item 4).
+    // n = 2.5 at W = 50 000 lb; n = 3.8 at W = 4 117.6 lb (docs/far25-and-sizing.md §0 item 4).
     assert!(close(maneuver_formula_n(50_000.0), 2.5, 1e-12));
     assert!(close(maneuver_formula_n(24_000.0 / 1.7 - 10_000.0), 3.8, 1e-12));
     assert!(close(maneuver_formula_n(4_117.6), 3.8, 1e-4));
@@ -60,7 +60,7 @@ fn n_neg_per_regulation() {
 
 #[test]
 fn ude_table_and_interpolation() {
-    // 66/50/25 ft/s to 20 000 ft; linear to 38/25/12.5 ft/s at 50 000 ft (reference §1.15).
+    // 66/50/25 ft/s to 20 000 ft; linear to 38/25/12.5 ft/s at 50 000 ft (docs/far25-and-sizing.md §1.15).
     for h_ft in [0.0, 10_000.0, 20_000.0] {
         let h = h_ft * 0.3048;
         assert!(close(gust::ude_fps(GustSpeed::Vb, h), 66.0, 1e-9));
@@ -97,9 +97,9 @@ fn uref_regression_values_6b() {
 
 #[test]
 fn pratt_megson_we1_slope() {
-    // Megson §13.4.3 (reference §7 WE-1): w = 2 400 N/m², a = 5.0 /rad, F = Kg = 0.715,
+    // Megson §13.4.3 (docs/far25-and-sizing.md §7 WE-1): w = 2 400 N/m², a = 5.0 /rad, F = Kg = 0.715,
     // U = 15.25 m/s EAS: n = 1 + 0.0139 V_C. Megson takes ρ0 = 1.223 kg/m³ (slope 0.0138909);
-    // wingbox uses ρ0 = 1.225 (DESIGN §3): slope 0.0139136, the same to the printed digits.
+    // wingbox uses ρ0 = 1.225 (docs/design.md §3): slope 0.0139136, the same to the printed digits.
     let slope = gust::delta_n(0.715, 15.25, 1.0, 5.0, 2_400.0);
     assert!(close(slope, 0.0139, 5e-5), "{slope}");
     assert!(close(slope * 1.223 / 1.225, 0.0138909, 5e-8));
@@ -126,7 +126,7 @@ fn pratt_kg_and_dn_6d() {
     assert!(close(dn(50.0, 350.0), 1.1297, 5e-5));
     assert!(close(dn(66.0, 250.0), 1.0652, 5e-5));
     assert!(close(dn(25.0, 430.0), 0.6940, 5e-5));
-    // The regulatory 498 form gives 1.1309 (reference §1.15: 498 rounds 498.53).
+    // The regulatory 498 form gives 1.1309 (docs/far25-and-sizing.md §1.15: 498 rounds 498.53).
     let dn_498 = kg * 50.0 * 350.0 * 5.0 / (498.0 * w / PSF_PA);
     assert!(close(dn_498, 1.1309, 5e-5));
     // At 20 000 ft: μ = 87.687, Kg = 0.829792, Δn(50, 350) = 1.1862.

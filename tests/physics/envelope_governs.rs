@@ -44,7 +44,7 @@ fn maneuvers_govern_a_heavily_loaded_wing() {
 #[test]
 fn gusts_govern_a_lightly_loaded_wing_and_grow_with_altitude() {
     // W/S = 1500·9.80665/40 = 368 Pa: Δn(VC) ≫ n_pos − 1, and at constant EAS the Pratt Δn
-    // grows with altitude (μ grows, Kg → 0.88; reference §5), so the highest altitude governs
+    // grows with altitude (μ grows, Kg → 0.88; docs/far25-and-sizing.md §5), so the highest altitude governs
     let mut ac = rectangular_wing(11);
     ac.mtow_kg = 1_500.0;
     ac.mass_cases[0].mass_kg = 1_500.0;

@@ -1,4 +1,4 @@
-//! Loads against closed-form beam statics (DESIGN §9; reference far25-and-sizing.md §3).
+//! Loads against closed-form beam statics (docs/design.md §9; docs/far25-and-sizing.md §3).
 //! Every expected value below is written out from its formula.
 
 use crate::common::rel;
@@ -198,7 +198,7 @@ fn swept_axis_resolves_into_box_bending_and_torsion() {
 #[test]
 fn fuel_follows_box_area_inside_each_tank() {
     // One tank from 2 to 6 m on a uniform box: fuel per span = m_f/4 on [2, 6] and the
-    // shear at the root drops by n g m_f, at y = 4 by n g m_f/2 (DESIGN §4, ∝ b·h).
+    // shear at the root drops by n g m_f, at y = 4 by n g m_f/2 (docs/design.md §4, ∝ b·h).
     let mut ac = rectangular_wing(5); // stations 0, 2.5, 5, 7.5, 10
     ac.tanks.push(wingbox::model::FuelTank {
         name: "t".into(),

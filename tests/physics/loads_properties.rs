@@ -76,7 +76,7 @@ proptest! {
 #[test]
 fn refining_the_stations_converges() {
     // elliptic loading cl·c ∝ √(1 − (y/s)²) sampled at n stations; the root moment tends to
-    // L·4s/(3π) (reference §3); the error would fall by 4 per halving of the spacing
+    // L·4s/(3π) (docs/far25-and-sizing.md §3); the error would fall by 4 per halving of the spacing
     // for smooth loads; the square root's tip singularity lowers it: measured 2.66 and 2.72 per
     // halving (order ≈ 1.4–1.5, the √ behaviour of the last segment)
     let s = 10.0;

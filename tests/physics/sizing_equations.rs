@@ -17,7 +17,7 @@ fn al() -> wingbox::model::Material {
 
 #[test]
 fn plain_skin_buckling_is_baruna_eq_3_4() {
-    // A_st = 0: t = (N b²/(K E))^(1/3) (Baruna eq. 3.4). FINDINGS §3 root: N = 261 924.4578,
+    // A_st = 0: t = (N b²/(K E))^(1/3) (Baruna eq. 3.4). docs/baruna-findings.md §3 root: N = 261 924.4578,
     // b = 0.1524, K = 3.62, E = 7.3e10 -> t = 2.84471122 mm (D1 printed).
     let mut mat = al();
     mat.e_pa = 7.3e10;

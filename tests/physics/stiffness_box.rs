@@ -121,7 +121,7 @@ fn unequal_spars_and_web_material() {
     assert!(rel(s.gj_nm2, gj) < 1e-12);
 }
 
-/// Megson, *Introduction to Aircraft Structural Analysis*, Ex 18.2 (reference §7 WE-3): nose cell
+/// Megson, *Introduction to Aircraft Structural Analysis*, Ex 18.2 (docs/far25-and-sizing.md §7 WE-3): nose cell
 /// A = 20 000 mm², walls 900 + 300 mm at t = 1.5 mm (∮ds/t = 800), G = 25 000 N/mm²:
 /// J = 4A²/∮ds/t = 2×10⁶ mm⁴, (GJ)_cl = 5 000×10⁷ N mm² (printed); open part 900 mm at 2 mm:
 /// (GJ)_op = G Σ s t³/3 = 6×10⁷ N mm² (printed); total 5.006×10¹⁰ N mm² = 5.006×10⁴ N m².

@@ -1,6 +1,6 @@
 //! The bad-input corpus `tests/bad_inputs/` (built by `bad_input_generate.rs`): the
 //! `wingbox` binary on every workbook, ODS and CSV folder, the importers through the library on
-//! every aero/airfoil/DegenGeom file. Each case asserts the exit code (DESIGN §7: 1 for bad
+//! every aero/airfoil/DegenGeom file. Each case asserts the exit code (docs/design.md §7: 1 for bad
 //! input, never a panic) and the key parts of the message: file, sheet and cell (or line),
 //! what was expected, and the hint.
 

@@ -2,7 +2,7 @@
 //! gradients H, the reference gust velocity Uref, the flight profile alleviation factor Fg, the
 //! design gust velocity Uds and the 1-cos gust shape.
 //!
-//! Source: reference `far25-and-sizing.md` §1.9 (14 CFR 25.341(a)(2)–(6)), §1.17 (CS-25 metric
+//! Source: `docs/far25-and-sizing.md` §1.9 (14 CFR 25.341(a)(2)–(6)), §1.17 (CS-25 metric
 //! constants), worked values §6b and §6c.
 //!
 //! Two codes give the same rule in different units: [`GustCode::Far25`] (feet: H 30 … 350 ft,
