@@ -63,6 +63,18 @@ fn start_block(n: usize, p: usize) -> Vec<Vec<f64>> {
 }
 
 /// The symmetric p × p matrix aᵢᵀ bⱼ (symmetrised).
+/// M v for every vector v of a block.
+fn mass_times(m: &SymBand, block: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    block
+        .iter()
+        .map(|v| {
+            let mut out = vec![0.0; m.order()];
+            m.mul_vec(v, &mut out);
+            out
+        })
+        .collect()
+}
+
 fn gram(a: &[Vec<f64>], b: &[Vec<f64>]) -> DMatrix<f64> {
     let p = a.len();
     let mut g = DMatrix::zeros(p, p);
@@ -99,7 +111,6 @@ fn combine(block: &[Vec<f64>], coefficients: &DMatrix<f64>) -> Vec<Vec<f64>> {
 /// The Ritz analysis on span X̄ with K X̄ = `kx`: Ritz values θ = 1/ω² (descending) and the
 /// Ritz vectors (Xᵀ K X = I, Xᵀ M X = Θ).
 fn ritz(m: &SymBand, xbar: &[Vec<f64>], kx: &[Vec<f64>]) -> Result<(Vec<f64>, Vec<Vec<f64>>), BeamError> {
-    let n = m.order();
     let k_r = eigen(gram(xbar, kx))?;
     let d_max = k_r.eigenvalues.iter().copied().fold(0.0, f64::max);
     if !(d_max > 0.0 && d_max.is_finite()) {
@@ -114,14 +125,7 @@ fn ritz(m: &SymBand, xbar: &[Vec<f64>], kx: &[Vec<f64>]) -> Result<(Vec<f64>, Ve
         }
     }
     let y = combine(xbar, &t);
-    let my: Vec<Vec<f64>> = y
-        .iter()
-        .map(|v| {
-            let mut out = vec![0.0; n];
-            m.mul_vec(v, &mut out);
-            out
-        })
-        .collect();
+    let my = mass_times(m, &y);
     let c_r = eigen(gram(&y, &my))?;
     let mut order: Vec<usize> = (0..y.len()).collect();
     order.sort_by(|&a, &b| c_r.eigenvalues[b].total_cmp(&c_r.eigenvalues[a]));
@@ -145,14 +149,7 @@ pub fn lowest(model: &BeamModel, m: &SymBand, want: usize, massless: f64) -> Res
     let mut previous: Option<(Vec<f64>, bool)> = None;
     for _ in 0..MAX_STEPS {
         // F = M X, X̄ = K⁻¹ F
-        let f: Vec<Vec<f64>> = x
-            .iter()
-            .map(|v| {
-                let mut out = vec![0.0; n];
-                m.mul_vec(v, &mut out);
-                out
-            })
-            .collect();
+        let f = mass_times(m, &x);
         let xbar: Vec<Vec<f64>> = f
             .iter()
             .map(|v| {

@@ -749,10 +749,15 @@ impl<'a> ComponentColumns<'a> {
 
     /// A stiffened rib: the axial load of one stiffener and its Euler and yield capacities.
     fn rib_stiffener_columns(&self, specs: &mut Vec<Spec<'a>>) {
+        use crate::sizing::ribs::{self, RibPanel};
         let cx = self.cx;
         let (ac, r) = (cx.ac, cx.r);
         let (sz, sections) = (&r.sizing, &r.sizing.sections);
-        let st = ac.stiffening.rib_stiffeners;
+        // each value of the stiffener at station s, in kN (0 where there is none)
+        let kn = move |s: usize, f: &dyn Fn(&RibPanel, &crate::model::RibStiffeners) -> f64| {
+            let panel = RibPanel::of(ac, &sections[s]);
+            panel.stiffeners.map_or(0.0, |st| f(&panel, &st) * 1e-3)
+        };
         specs.push(Spec::formula(
             Column::new(
                 "P_stiffener",
@@ -761,23 +766,17 @@ impl<'a> ComponentColumns<'a> {
                 "Axial load of one rib stiffener: the crushing load of its pitch, P = F w/b⊥ (docs/method.md §7.5)",
             ),
             "{F_crush}*{w_rib}/{box_width_normal}",
-            move |s| {
-                sz.loads.f_crush[s].0 * st.map_or(0.0, |x| x.pitch_m.min(sections[s].width_m)) / sections[s].width_m
-                    * 1e-3
-            },
+            move |s| kn(s, &|p, st| ribs::stiffener_load_n(sz.loads.f_crush[s].0, p, st)),
         ));
         specs.push(Spec::formula(
             Column::new("P_cr_stiffener", "kN", F::Grouped(3), "Euler load of one rib stiffener, a pinned column between the covers: P_cr = π² E I/h² (Timoshenko & Gere §2.1)"),
             "PI()^2*E_rib*rib_stiffener_inertia/{depth}^2/1000",
-            move |s| {
-                let h = sections[s].depth_m;
-                std::f64::consts::PI.powi(2) * ac.materials.rib.e_pa * st.map_or(0.0, |x| x.inertia_m4) / (h * h) * 1e-3
-            },
+            move |s| kn(s, &ribs::stiffener_euler_load_n),
         ));
         specs.push(Spec::formula(
             Column::new("P_y_stiffener", "kN", F::Grouped(3), "Compressive yield load of one rib stiffener, Fcy A"),
             "Fcy_rib*rib_stiffener_area/1000",
-            move |_| ac.materials.rib.fcy_pa * st.map_or(0.0, |x| x.area_m2) * 1e-3,
+            move |s| kn(s, &ribs::stiffener_yield_load_n),
         ));
     }
 
@@ -885,11 +884,10 @@ fn cap_columns<'a>(cx: &'a Context, specs: &mut Vec<Spec<'a>>, side: &'static st
     let cap = move |s: usize| if front { sp.cap_front[s] } else { sp.cap_rear[s] };
     let (t, q, d, h) =
         (format!("{{t_web_{side}}}"), format!("{{q_{side}}}"), format!("{{d_{side}}}"), format!("{{h_{side}}}"));
-    let tau = format!("({q}*1000/({t}/1000))");
-    let tau_cr = format!("(k_web*E_spar*({t}/1000/{d})^2)");
+    let DiagonalTensionTemplate { k, .. } = DiagonalTensionTemplate::of(&q, &t, &d);
     specs.push(Spec::formula(
         Column::new(&format!("k_dt_{side}"), "-", F::Fixed(4), "Diagonal-tension factor of the sized web, k = tanh(0.5 log10(τ/τ_cr)) for τ > τ_cr (Kuhn, NACA TN 2661 eq. 30a); 0 for a shear-resistant web"),
-        format!("IF({{design_{side}}}=\"tension-field\",IF({tau}>{tau_cr},TANH(0.5*LOG10({tau}/{tau_cr})),0),0)"),
+        format!("IF({{design_{side}}}=\"tension-field\",{k},0)"),
         move |s| {
             let des = if front { sp.design_front[s] } else { sp.design_rear[s] };
             let web = if front { &sz.sized.web_front[s] } else { &sz.sized.web_rear[s] };
@@ -931,6 +929,24 @@ fn cap_columns<'a>(cx: &'a Context, specs: &mut Vec<Spec<'a>>, side: &'static st
         format!("{{A_cap_{side}}}/1000000/spar_cap_width*1000"),
         move |s| cap(s).thickness_m * 1e3,
     ));
+}
+
+/// The Excel forms of a web's τ = q/t [Pa], τ_cr = K E (t/d)² [Pa] and Kuhn's
+/// k = tanh(0.5 log10(τ/τ_cr)) for τ > τ_cr (else 0), as `sizing::tension_field`, for the
+/// expressions `q` [kN/m], `t` [mm] and `d` [m].
+struct DiagonalTensionTemplate {
+    tau: String,
+    tau_cr: String,
+    k: String,
+}
+
+impl DiagonalTensionTemplate {
+    fn of(q: &str, t: &str, d: &str) -> DiagonalTensionTemplate {
+        let tau = format!("({q}*1000/({t}/1000))");
+        let tau_cr = format!("(k_web*E_spar*({t}/1000/{d})^2)");
+        let k = format!("IF({tau}>{tau_cr},TANH(0.5*LOG10({tau}/{tau_cr})),0)");
+        DiagonalTensionTemplate { tau, tau_cr, k }
+    }
 }
 
 /// The web panel of station `s` (front or rear) as the sizing used it.
@@ -1037,9 +1053,7 @@ fn margin_template(ac: &Aircraft, key: &str, crit: Criterion, t: &str, te: &str,
 fn web_margin_template(ac: &Aircraft, side: &str, crit: Criterion, t: &str) -> String {
     let (q, d, h) = (format!("{{Sizing!q_{side}}}"), format!("{{Sizing!d_{side}}}"), format!("{{Sizing!h_{side}}}"));
     let design = format!("{{Sizing!design_{side}}}");
-    let tau = format!("({q}*1000/({t}/1000))");
-    let tau_cr = format!("(k_web*E_spar*({t}/1000/{d})^2)");
-    let k = format!("IF({tau}>{tau_cr},TANH(0.5*LOG10({tau}/{tau_cr})),0)");
+    let DiagonalTensionTemplate { tau, tau_cr, k } = DiagonalTensionTemplate::of(&q, t, &d);
     let tf = |body: String| format!("IF({design}=\"tension-field\",{body},\"\")");
     let sr = |body: String| format!("IF({design}=\"tension-field\",\"\",{body})");
     match crit {

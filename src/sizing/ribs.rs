@@ -140,15 +140,32 @@ pub fn rib_for_fuel_pressure_m(p_pa: f64, panel: &RibPanel) -> f64 {
 }
 
 /// Axial load on one stiffener: the crushing load of its pitch, P = F d/b \[N\].
-fn stiffener_load_n(f_n: f64, panel: &RibPanel, s: &RibStiffeners) -> f64 {
+pub fn stiffener_load_n(f_n: f64, panel: &RibPanel, s: &RibStiffeners) -> f64 {
     f_n * s.pitch_m.min(panel.box_width_m) / panel.box_width_m
+}
+
+/// Euler load of one stiffener, a pinned column h long between the covers, P_cr = π² E I/h²
+/// \[N\] (Timoshenko & Gere §2.1).
+pub fn stiffener_euler_load_n(panel: &RibPanel, s: &RibStiffeners) -> f64 {
+    std::f64::consts::PI.powi(2) * panel.material.e_pa * s.inertia_m4 / (panel.depth_m * panel.depth_m)
+}
+
+/// Compressive yield load of one stiffener, Fcy A \[N\].
+pub fn stiffener_yield_load_n(panel: &RibPanel, s: &RibStiffeners) -> f64 {
+    panel.material.fcy_pa * s.area_m2
+}
+
+/// Largest bending stress of one web panel under the fuel head `p_pa`, β p b_short²/t² \[Pa\]
+/// (Roark Table 11.4 case 1a).
+pub fn fuel_pressure_stress_pa(t_m: f64, p_pa: f64, panel: &RibPanel) -> f64 {
+    let (h, w) = (panel.depth_m, panel.panel_width_m());
+    plates::pressure_stress_coefficient(h, w) * p_pa * (h.min(w) / t_m).powi(2)
 }
 
 /// Margin of a rib of thickness `t_m` against `criterion` under `loads`.
 pub fn rib_margin(criterion: Criterion, t_m: f64, loads: &RibLoads, panel: &RibPanel) -> Option<f64> {
     let sigma = loads.crushing_n / (t_m * panel.box_width_m);
     let tau = loads.shear_n / (t_m * panel.depth_m);
-    let e = panel.material.e_pa;
     match criterion {
         Criterion::RibBuckling => margin_of_safety(crushing_buckling_stress_pa(t_m, panel), sigma),
         Criterion::RibCrushingStrength => margin_of_safety(panel.material.fcy_pa, sigma),
@@ -159,16 +176,13 @@ pub fn rib_margin(criterion: Criterion, t_m: f64, loads: &RibLoads, panel: &RibP
             tau / (panel.shear_constant_pa_per_m2() * t_m * t_m),
         ),
         Criterion::RibFuelPressure => {
-            let (h, w) = (panel.depth_m, panel.panel_width_m());
-            let s = plates::pressure_stress_coefficient(h, w) * loads.fuel_pressure_pa * (h.min(w) / t_m).powi(2);
-            margin_of_safety(panel.material.ftu_pa, s)
+            margin_of_safety(panel.material.ftu_pa, fuel_pressure_stress_pa(t_m, loads.fuel_pressure_pa, panel))
         }
         Criterion::RibStiffenerColumn => panel.stiffeners.and_then(|s| {
-            let p_cr = std::f64::consts::PI.powi(2) * e * s.inertia_m4 / (panel.depth_m * panel.depth_m);
-            margin_of_safety(p_cr, stiffener_load_n(loads.crushing_n, panel, &s))
+            margin_of_safety(stiffener_euler_load_n(panel, &s), stiffener_load_n(loads.crushing_n, panel, &s))
         }),
         Criterion::RibStiffenerStrength => panel.stiffeners.and_then(|s| {
-            margin_of_safety(panel.material.fcy_pa * s.area_m2, stiffener_load_n(loads.crushing_n, panel, &s))
+            margin_of_safety(stiffener_yield_load_n(panel, &s), stiffener_load_n(loads.crushing_n, panel, &s))
         }),
         _ => None,
     }

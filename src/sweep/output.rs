@@ -619,7 +619,10 @@ pub fn merge<R: BufRead, W: Write>(inputs: Vec<(String, R)>, mut out: W) -> Resu
     let text =
         |r: &csv::ByteRecord| -> Vec<String> { r.iter().map(|f| String::from_utf8_lossy(f).into_owned()).collect() };
     out.write_all(csv_safe::record(&text(&header)).as_bytes()).map_err(io)?;
-    let order: Vec<usize> = by_index.into_iter().map(|i| i.expect("complete")).collect();
+    let order: Vec<usize> = by_index
+        .into_iter()
+        .map(|i| i.expect("every shard index is present: the missing ones were refused above"))
+        .collect();
     let mut rec = csv::ByteRecord::new();
     for i in 0..total {
         let f = &mut files[order[(i % n) as usize]];

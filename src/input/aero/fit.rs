@@ -187,7 +187,7 @@ fn unit_name(length_unit_m: f64) -> String {
 }
 
 /// Piecewise-linear interpolation of `v` at `x` (ascending `xs`), held at the ends.
-fn interpolate(xs: &[f64], v: &[f64], x: f64) -> f64 {
+pub(crate) fn interpolate(xs: &[f64], v: &[f64], x: f64) -> f64 {
     let i = xs.partition_point(|&a| a <= x);
     match (i.checked_sub(1).and_then(|k| xs.get(k).zip(v.get(k))), xs.get(i).zip(v.get(i))) {
         (Some((xa, va)), Some((xb, vb))) if xb > xa => va + (vb - va) * (x - xa) / (xb - xa),

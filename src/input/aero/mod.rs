@@ -33,7 +33,7 @@
 #![allow(clippy::result_large_err)]
 
 pub mod avl;
-mod fit;
+pub(crate) mod fit;
 mod half_wing;
 mod read;
 mod stations;

@@ -259,7 +259,7 @@ fn loads_on_planform(p: &Planform, a: &mut SpanwiseAero, opts: &ExportOptions) -
     let chords: Vec<f64> = p.stations.iter().map(|s| s.chord_m).collect();
     let x_le: Vec<f64> = p.stations.iter().map(|s| s.x_le_m).collect();
     let fit = check_fit(a, &y, &chords, opts.aero.length_unit_m)?;
-    let at = |v: &[f64], q: f64| interpolate(&y, v, q);
+    let at = |v: &[f64], q: f64| crate::input::aero::fit::interpolate(&y, v, q);
     let how = if a.strips.iter().all(|s| s.cm.is_some()) {
         format!(
             "cm written about the quarter chord: {}",
@@ -284,18 +284,6 @@ fn loads_on_planform(p: &Planform, a: &mut SpanwiseAero, opts: &ExportOptions) -
     );
     Ok((cl, mapped.cm, text))
 }
-
-/// Piecewise-linear interpolation, held at the ends.
-fn interpolate(xs: &[f64], v: &[f64], x: f64) -> f64 {
-    let i = xs.partition_point(|&a| a <= x);
-    match (i.checked_sub(1).and_then(|k| xs.get(k).zip(v.get(k))), xs.get(i).zip(v.get(i))) {
-        (Some((xa, va)), Some((xb, vb))) if xb > xa => va + (vb - va) * (x - xa) / (xb - xa),
-        (Some((_, va)), _) => *va,
-        (None, Some((_, vb))) => *vb,
-        (None, None) => f64::NAN,
-    }
-}
-
 /// An aero file alone: one station per strip centre. A cm about a reference point (VSPAERO
 /// `Cmy`) is not written: without the planform it cannot be moved to the quarter chord.
 fn strips_without_planform(s: &Source, opts: &ExportOptions, out: &mut Imported) -> Result<(), Error> {
