@@ -43,3 +43,22 @@ pub fn baruna() -> tempfile::TempDir {
     baruna_csv_in(dir.path());
     dir
 }
+
+/// Every file under `dir` (recursively) with its bytes, keyed by its path relative to `dir`: for
+/// "the folder is exactly as before" and "the generated files are the committed ones".
+pub fn snapshot(dir: &Path) -> std::collections::BTreeMap<PathBuf, Vec<u8>> {
+    let mut out = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let bytes = std::fs::read(&p).unwrap();
+                out.insert(p.strip_prefix(dir).unwrap().to_path_buf(), bytes);
+            }
+        }
+    }
+    out
+}

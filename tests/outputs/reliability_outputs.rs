@@ -5,30 +5,12 @@
 //! holds exactly the outputs (exit 0). (The bad input files of the issue are in
 //! `tests/bad_inputs/reliab/`, checked by `readers::bad_input_corpus`.)
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 use crate::common::cli::{run_in as wingbox, BIN};
 use crate::common::workspace::baruna as workspace;
-
-/// Every file under `dir` (recursively) with its bytes.
-pub(crate) fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
-    let mut out = BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let bytes = std::fs::read(&p).unwrap();
-                out.insert(p.strip_prefix(dir).unwrap().to_path_buf(), bytes);
-            }
-        }
-    }
-    out
-}
+pub(crate) use crate::common::workspace::snapshot;
 
 /// `wingbox args` in `dir` must exit 1 with `says` and leave `dir` byte for byte as it was.
 fn refused(dir: &Path, args: &[&str], says: &str) {

@@ -35,7 +35,8 @@ fn a_square_rib_panel_has_the_classic_coefficient() {
     let wide = RibPanel { stiffeners: None, ..square };
     let wide_want = PI * PI / (12.0 * 0.91) * (1.0f64 + 0.0625).powi(2);
     assert!((k_of(&wide) - wide_want).abs() < 1e-12);
-    assert!((k_of(&square) / k_of(&wide) - 3.54).abs() < 0.01);
+    // the stiffeners raise the rib's crushing buckling stress 4/(1 + 1/16)² = 3.543 times
+    assert!((k_of(&square) / k_of(&wide) - 4.0 / (1.0f64 + 0.0625).powi(2)).abs() < 1e-12);
 }
 
 /// A very wide rib (h ≪ b) tends to the Euler wide column σcr = π² E/(12 (1 − ν²)) (t/h)²

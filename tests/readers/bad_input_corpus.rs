@@ -8,6 +8,7 @@ use std::path::PathBuf;
 
 use crate::common::cli::run_in as run;
 use crate::common::root;
+use crate::common::workspace::snapshot;
 
 fn corpus(rel: &str) -> PathBuf {
     root("tests/bad_inputs").join(rel)
@@ -452,24 +453,6 @@ const RELIABILITY_CASES: &[Reliability] = &[
         ],
     },
 ];
-
-/// Every file under `dir` with its bytes, for "the folder is exactly as before".
-fn snapshot(dir: &std::path::Path) -> std::collections::BTreeMap<PathBuf, Vec<u8>> {
-    let mut out = std::collections::BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let bytes = std::fs::read(&p).unwrap();
-                out.insert(p, bytes);
-            }
-        }
-    }
-    out
-}
 
 /// Issue 19's inputs: each case's exit code and message, nothing written outside its output
 /// folder (a mass case named `../../x/y` included), no output at all after exit 1, and the

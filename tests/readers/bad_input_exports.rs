@@ -7,11 +7,11 @@
 //!
 //! `bad_input_exports_cases.rs` runs `wingbox import` on each entry.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::export_fixtures::{self as fx, BOM_CSV};
 use crate::common::samples;
+use crate::common::workspace::snapshot;
 
 fn root() -> PathBuf {
     crate::common::root("tests/bad_inputs/exports")
@@ -147,24 +147,6 @@ fn write_all(dir: &Path) {
     }
 }
 
-fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    let mut out = BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let rel =
-                    p.strip_prefix(dir).unwrap().iter().map(|c| c.to_string_lossy().into_owned()).collect::<Vec<_>>();
-                out.insert(rel.join("/"), std::fs::read(&p).unwrap());
-            }
-        }
-    }
-    out
-}
-
 #[test]
 fn bad_input_exports_are_generated() {
     if std::env::var_os("WINGBOX_REGENERATE").is_some() {
@@ -172,10 +154,10 @@ fn bad_input_exports_are_generated() {
     }
     let tmp = tempfile::tempdir().unwrap();
     write_all(tmp.path());
-    let (generated, committed) = (files(tmp.path()), files(&root()));
-    let missing: Vec<&String> = generated.keys().filter(|k| !committed.contains_key(*k)).collect();
-    let extra: Vec<&String> = committed.keys().filter(|k| !generated.contains_key(*k)).collect();
-    let differ: Vec<&String> =
+    let (generated, committed) = (snapshot(tmp.path()), snapshot(&root()));
+    let missing: Vec<&PathBuf> = generated.keys().filter(|k| !committed.contains_key(*k)).collect();
+    let extra: Vec<&PathBuf> = committed.keys().filter(|k| !generated.contains_key(*k)).collect();
+    let differ: Vec<&PathBuf> =
         generated.iter().filter(|(k, g)| committed.get(*k).is_some_and(|c| c != *g)).map(|(k, _)| k).collect();
     assert!(
         missing.is_empty() && extra.is_empty() && differ.is_empty(),
